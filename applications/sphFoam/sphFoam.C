@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+Application
+    sphFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    Weakly compressible SPH solver (Monaghan's WCSPH as in SPHysics and
+    DualSPHysics) for free-surface flows, run on an interFoam case: the
+    blockMesh mesh gives the walls, 0/alpha.water (setFields) the water.
+    Settings in constant/sphProperties (only dx is required), gravity in
+    constant/g, times in system/controlDict. Writes the fluid particles as
+    the lagrangian cloud sphCloud at write times; parallel with OpenMP
+    (OMP_NUM_THREADS).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "sphSolver.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Weakly compressible SPH solver for free-surface flows,"
+        " run on an interFoam case"
+    );
+    argList::noParallel();
+    argList::addOption
+    (
+        "maxSteps",
+        "N",
+        "Stop after N steps (for benchmarks)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const label maxSteps = args.getOrDefault<label>("maxSteps", -1);
+
+    sphSolver solver(runTime, mesh);
+
+    solver.run(maxSteps);
+
+    solver.reportPerformance();
+
+    runTime.printExecutionTime(Info);
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}

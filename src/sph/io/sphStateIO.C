@@ -1,0 +1,277 @@
+#include "sphStateIO.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+
+namespace
+{
+
+//- Raise the default write precision so that doubles round-trip
+class fullPrecision
+{
+    const unsigned old_;
+public:
+    fullPrecision()
+    :
+        old_(Foam::IOstream::defaultPrecision())
+    {
+        Foam::IOstream::defaultPrecision(std::max(old_, 17u));
+    }
+    ~fullPrecision()
+    {
+        Foam::IOstream::defaultPrecision(old_);
+    }
+};
+
+
+Foam::IOobject cloudFieldIO
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& cloudName,
+    const Foam::word& name,
+    const Foam::IOobject::readOption r = Foam::IOobject::MUST_READ
+)
+{
+    return Foam::IOobject
+    (
+        name,
+        mesh.time().timeName(),
+        Foam::cloud::prefix/cloudName,
+        mesh,
+        r,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+Foam::IOobject boundaryFieldIO
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& name,
+    const Foam::IOobject::readOption r = Foam::IOobject::MUST_READ
+)
+{
+    return Foam::IOobject
+    (
+        name,
+        mesh.time().timeName(),
+        "uniform/sphBoundary",
+        mesh.time(),
+        r,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+template<class Type>
+void writeField(const Foam::IOobject& io, const Foam::UList<Type>& values)
+{
+    Foam::IOobject writeIO(io);
+    writeIO.readOpt() = Foam::IOobject::NO_READ;
+    Foam::IOField<Type> f(writeIO, values.size());
+    f = values;
+    f.write();
+}
+
+
+template<class Type>
+Foam::List<Type> readField(const Foam::IOobject& io, const Foam::label n)
+{
+    Foam::IOField<Type> f(io);
+    if (n >= 0 && f.size() != n)
+    {
+        FatalErrorInFunction
+            << f.objectPath() << " has " << f.size() << " values, expected "
+            << n << Foam::exit(Foam::FatalError);
+    }
+    return std::move(f);
+}
+
+}
+
+
+Foam::label Foam::sphStateIO::writeCloud
+(
+    const fvMesh& mesh,
+    const meshSearch& search,
+    const word& cloudName,
+    const sphParticles& fluid
+)
+{
+    const fullPrecision precision;
+
+    passiveParticleCloud cloud(mesh, cloudName, IDLList<passiveParticle>());
+
+    label nMoved = 0;
+    forAll(fluid.r, i)
+    {
+        point p = fluid.r[i];
+        label celli = search.findCell(p);
+        if (celli < 0)
+        {
+            // Just outside a wall: into the nearest cell, for the cloud only
+            const label nearest = search.findNearestCell(p);
+            const point& C = mesh.cellCentres()[nearest];
+            for (const scalar t : {0.99, 0.9, 0.75, 0.5, 0.0})
+            {
+                const point q = C + t*(p - C);
+                if (search.findCell(q) == nearest)
+                {
+                    p = q;
+                    break;
+                }
+            }
+            celli = nearest;
+            ++nMoved;
+        }
+        passiveParticle* pp = new passiveParticle(mesh, p, celli);
+        pp->origId() = fluid.id[i];
+        cloud.addParticle(pp);
+    }
+
+    cloud.write();
+
+    writeField(cloudFieldIO(mesh, cloudName, "position"), fluid.r);
+    writeField(cloudFieldIO(mesh, cloudName, "U"), fluid.u);
+    writeField(cloudFieldIO(mesh, cloudName, "UPrev"), fluid.uPrev);
+    writeField(cloudFieldIO(mesh, cloudName, "rho"), fluid.rho);
+    writeField(cloudFieldIO(mesh, cloudName, "rhoPrev"), fluid.rhoPrev);
+    writeField(cloudFieldIO(mesh, cloudName, "p"), fluid.p);
+    writeField(cloudFieldIO(mesh, cloudName, "mass"), fluid.m);
+
+    return nMoved;
+}
+
+
+bool Foam::sphStateIO::cloudExists(const fvMesh& mesh, const word& cloudName)
+{
+    return cloudFieldIO(mesh, cloudName, "position").typeHeaderOk
+    <
+        IOField<vector>
+    >(true);
+}
+
+
+void Foam::sphStateIO::readCloud
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    sphParticles& fluid
+)
+{
+    vectorField r(readField<vector>(cloudFieldIO(mesh, cloudName, "position"), -1));
+    const label n = r.size();
+    fluid.setSize(n);
+    fluid.r = r;
+    fluid.u = readField<vector>(cloudFieldIO(mesh, cloudName, "U"), n);
+    fluid.uPrev = readField<vector>(cloudFieldIO(mesh, cloudName, "UPrev"), n);
+    fluid.rho = readField<scalar>(cloudFieldIO(mesh, cloudName, "rho"), n);
+    fluid.rhoPrev =
+        readField<scalar>(cloudFieldIO(mesh, cloudName, "rhoPrev"), n);
+    fluid.m = readField<scalar>(cloudFieldIO(mesh, cloudName, "mass"), n);
+    fluid.id = readField<label>(cloudFieldIO(mesh, cloudName, "origId"), n);
+}
+
+
+void Foam::sphStateIO::writeBoundary
+(
+    const fvMesh& mesh,
+    const sphParticles& boundary
+)
+{
+    const fullPrecision precision;
+    writeField(boundaryFieldIO(mesh, "rho", IOobject::NO_READ), boundary.rho);
+    writeField
+    (
+        boundaryFieldIO(mesh, "rhoPrev", IOobject::NO_READ),
+        boundary.rhoPrev
+    );
+}
+
+
+void Foam::sphStateIO::readBoundary(const fvMesh& mesh, sphParticles& boundary)
+{
+    const label n = boundary.size();
+    boundary.rho = readField<scalar>(boundaryFieldIO(mesh, "rho"), n);
+    boundary.rhoPrev = readField<scalar>(boundaryFieldIO(mesh, "rhoPrev"), n);
+}
+
+
+void Foam::sphStateIO::writeState(const fvMesh& mesh, const dictionary& state)
+{
+    const fullPrecision precision;
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "sphState",
+            mesh.time().timeName(),
+            "uniform",
+            mesh.time(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        state
+    );
+    dict.regIOobject::write();
+}
+
+
+Foam::dictionary Foam::sphStateIO::readState(const fvMesh& mesh)
+{
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "sphState",
+            mesh.time().timeName(),
+            "uniform",
+            mesh.time(),
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    return dictionary(dict);
+}
+
+
+void Foam::sphStateIO::writeBoundaryVTK
+(
+    const fvMesh& mesh,
+    const word& name,
+    const sphParticles& boundary
+)
+{
+    const fileName dir(mesh.time().path()/"VTK");
+    mkDir(dir);
+    OFstream os(dir/(name + ".vtk"));
+    os.precision(9);
+    const label n = boundary.size();
+    os  << "# vtk DataFile Version 2.0" << nl
+        << "sphFoam boundary particles" << nl
+        << "ASCII" << nl
+        << "DATASET POLYDATA" << nl
+        << "POINTS " << n << " double" << nl;
+    for (const point& p : boundary.r)
+    {
+        os  << p.x() << ' ' << p.y() << ' ' << p.z() << nl;
+    }
+    os  << "VERTICES " << n << ' ' << 2*n << nl;
+    for (label i = 0; i < n; ++i)
+    {
+        os  << "1 " << i << nl;
+    }
+    os  << "POINT_DATA " << n << nl
+        << "SCALARS rho double 1" << nl
+        << "LOOKUP_TABLE default" << nl;
+    for (const scalar rho : boundary.rho)
+    {
+        os  << rho << nl;
+    }
+}

@@ -1,0 +1,60 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphKernels::cubicSpline
+
+Description
+    Cubic spline kernel (Monaghan & Lattanzio 1985), support 2h, q = r/h:
+        W = a_D (1 - 1.5 q^2 + 0.75 q^3)   0 <= q < 1
+        W = a_D 0.25 (2 - q)^3             1 <= q < 2
+    a_D = 10/(7 pi h^2) in 2D, 1/(pi h^3) in 3D.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphKernels_cubicSpline_H
+#define sphKernels_cubicSpline_H
+
+#include "sphKernelLoops.H"
+
+namespace Foam
+{
+namespace sphKernels
+{
+
+class cubicSpline
+:
+    public sphKernelLoops<cubicSpline>
+{
+    const scalar invH_;
+    const scalar aD_;
+
+public:
+
+    TypeName("cubicSpline");
+
+    cubicSpline(const label nDims, const scalar h);
+
+    inline scalar value(const scalar r) const
+    {
+        const scalar q = r*invH_;
+        if (q >= 2) return 0;
+        if (q < 1) return aD_*(1 - q*q*(1.5 - 0.75*q));
+        const scalar t = 2 - q;
+        return 0.25*aD_*t*t*t;
+    }
+
+    //- (dW/dr)/r
+    inline scalar gradFactor(const scalar r) const
+    {
+        const scalar q = r*invH_;
+        if (q >= 2) return 0;
+        const scalar invH2 = invH_*invH_;
+        if (q < 1) return aD_*(-3 + 2.25*q)*invH2;
+        const scalar t = 2 - q;
+        return -0.75*aD_*t*t/q*invH2;
+    }
+};
+
+} // End namespace sphKernels
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphKernel
+
+Description
+    Abstract base of the SPH smoothing kernels (support radius 2h),
+    selected at run time by the `kernel` keyword of constant/sphProperties.
+
+    The per-pair work never goes through a virtual call: each concrete
+    kernel derives from sphKernelLoops<Kernel>, which instantiates the
+    particle loops (rates, Shepard filter, kernel sums) with the kernel's
+    inline value and gradient, and the virtual functions here dispatch once
+    per call into those loops.
+
+SourceFiles
+    sphKernel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphKernel_H
+#define sphKernel_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+#include "scalarField.H"
+#include "vectorField.H"
+#include "tensorField.H"
+
+namespace Foam
+{
+
+class sphSystem;
+class sphRates;
+
+class sphKernel
+{
+protected:
+
+        //- Number of space dimensions (2 or 3)
+        const label nDims_;
+
+        //- Smoothing length
+        const scalar h_;
+
+public:
+
+    //- Runtime type information
+    TypeName("sphKernel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        sphKernel,
+        dimensions,
+        (const label nDims, const scalar h),
+        (nDims, h)
+    );
+
+    // Constructors
+
+        sphKernel(const label nDims, const scalar h);
+
+    // Selectors
+
+        //- Select by name: the `kernel` entry of dict
+        static autoPtr<sphKernel> New
+        (
+            const dictionary& dict,
+            const word& kernelName,
+            const label nDims,
+            const scalar h
+        );
+
+    //- Destructor
+    virtual ~sphKernel() = default;
+
+    // Member Functions
+
+        label nDims() const { return nDims_; }
+        scalar h() const { return h_; }
+        scalar support() const { return 2*h_; }
+
+        //- Kernel value at distance r
+        virtual scalar W(const scalar r) const = 0;
+
+        //- Radial derivative dW/dr at distance r
+        virtual scalar dWdr(const scalar r) const = 0;
+
+        //- Continuity, momentum and XSPH rates of every particle, and the
+        //  time step limits (one pass over the neighbours)
+        virtual void computeRates(const sphSystem&, sphRates&) const = 0;
+
+        //- Shepard density filter of the fluid particles
+        virtual void shepardFilter(sphSystem&) const = 0;
+
+        //- Kernel sums of each fluid particle over all particles:
+        //  sum V_j W_ij (first), sum V_j grad W_ij and
+        //  sum V_j (r_j - r_i) (x) grad_i W_ij: the discrete consistency
+        //  conditions of method.md, and the mean neighbour count
+        virtual void kernelSums
+        (
+            const sphSystem&,
+            scalarField& sumW,
+            vectorField& sumGradW,
+            tensorField& sumMoment,
+            scalarField& nNeighbours
+        ) const = 0;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,86 @@
+#include "cellLinkedList.H"
+
+Foam::cellLinkedList::cellLinkedList
+(
+    const boundBox& box,
+    const scalar cellSize
+)
+:
+    origin_(box.min()),
+    cellSize_(cellSize),
+    n_(1, 1, 1),
+    nCells_(1),
+    cellStart_()
+{
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        const scalar span = box.max()[d] - box.min()[d];
+        n_[d] = max(label(1), label(std::ceil(span/cellSize_)));
+    }
+    nCells_ = n_.x()*n_.y()*n_.z();
+    cellStart_.setSize(nCells_ + 1, 0);
+}
+
+
+bool Foam::cellLinkedList::inside(const point& p) const
+{
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        const scalar s = (p[d] - origin_[d])/cellSize_;
+        if (!(s >= 0) || (n_[d] > 1 && s >= n_[d]) || (n_[d] == 1 && s > 1))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
+{
+    const label n = particles.size();
+    labelList& cell = particles.cell;
+    cell.setSize(n);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
+    {
+        cell[i] = cellIndex(particles.r[i]);
+    }
+
+    // Counting sort (stable): cellStart holds the cell offsets
+    cellStart_ = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        ++cellStart_[cell[i] + 1];
+    }
+    for (label c = 0; c < nCells_; ++c)
+    {
+        cellStart_[c + 1] += cellStart_[c];
+    }
+
+    if (!sort)
+    {
+        return;
+    }
+
+    labelList next(SubList<label>(cellStart_, nCells_));
+    labelList newToOld(n);
+    bool sorted = true;
+    for (label i = 0; i < n; ++i)
+    {
+        const label k = next[cell[i]]++;
+        newToOld[k] = i;
+        sorted = sorted && (k == i);
+    }
+
+    if (!sorted)
+    {
+        particles.reorder(newToOld);
+        #pragma omp parallel for schedule(static)
+        for (label i = 0; i < n; ++i)
+        {
+            cell[i] = cellIndex(particles.r[i]);
+        }
+    }
+}

@@ -1,0 +1,50 @@
+#include "sphParticles.H"
+
+namespace
+{
+
+template<class Type>
+void reorderField(Foam::List<Type>& f, const Foam::labelUList& newToOld)
+{
+    Foam::List<Type> old(std::move(f));
+    f.setSize(newToOld.size());
+    forAll(newToOld, i)
+    {
+        f[i] = old[newToOld[i]];
+    }
+}
+
+}
+
+
+void Foam::sphParticles::setSize(const label n)
+{
+    r.setSize(n);
+    u.setSize(n);
+    uPrev.setSize(n);
+    rho.setSize(n);
+    rhoPrev.setSize(n);
+    m.setSize(n);
+    id.setSize(n);
+    p.setSize(n);
+    pOverRho2.setSize(n);
+    c.setSize(n);
+    cell.setSize(n);
+}
+
+
+void Foam::sphParticles::reorder(const labelUList& newToOld)
+{
+    reorderField(r, newToOld);
+    reorderField(u, newToOld);
+    reorderField(uPrev, newToOld);
+    reorderField(rho, newToOld);
+    reorderField(rhoPrev, newToOld);
+    reorderField(m, newToOld);
+    reorderField(id, newToOld);
+    // Derived arrays are recomputed before use; keep the sizes right
+    p.setSize(newToOld.size());
+    pOverRho2.setSize(newToOld.size());
+    c.setSize(newToOld.size());
+    cell.setSize(newToOld.size());
+}

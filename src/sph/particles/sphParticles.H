@@ -1,0 +1,70 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphParticles
+
+Description
+    A set of SPH particles as a structure of flat arrays. The same class
+    holds the fluid particles and the (fixed) dynamic boundary particles.
+
+    State carried from step to step: r, u, rho and the previous step's u and
+    rho of the Verlet scheme. Derived each step from rho: p, p/rho^2 and the
+    sound speed c.
+
+SourceFiles
+    sphParticles.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphParticles_H
+#define sphParticles_H
+
+#include "vectorField.H"
+#include "scalarField.H"
+#include "labelList.H"
+
+namespace Foam
+{
+
+class sphParticles
+{
+public:
+
+    // State
+        vectorField r;
+        vectorField u;
+        vectorField uPrev;
+        scalarField rho;
+        scalarField rhoPrev;
+        scalarField m;
+        labelList id;
+
+    // Derived each step
+        scalarField p;
+        scalarField pOverRho2;
+        scalarField c;
+
+        //- Cell of the cell-linked list holding each particle
+        labelList cell;
+
+
+    // Member Functions
+
+        label size() const { return r.size(); }
+
+        //- Resize every array (new entries are undefined)
+        void setSize(const label n);
+
+        //- Reorder: new particle i is old particle newToOld[i].
+        //  Also used to remove particles (a shorter newToOld).
+        void reorder(const labelUList& newToOld);
+
+        //- Bytes held per particle by the arrays above
+        static constexpr label bytesPerParticle()
+        {
+            return 3*sizeof(vector) + 7*sizeof(scalar) + 2*sizeof(label);
+        }
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,75 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphDomainMask
+
+Description
+    Voxels of the seeding lattice (spacing dx, one voxel across the empty
+    direction of a 2D case), each marked inside the mesh, outside it, or
+    cut by its boundary. A fluid particle in an outside voxel, or beyond
+    the lattice, has left the mesh; the test is one look-up per particle.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphDomainMask_H
+#define sphDomainMask_H
+
+#include "point.H"
+#include "labelVector.H"
+#include "List.H"
+
+namespace Foam
+{
+
+class sphDomainMask
+{
+public:
+
+    enum state : char { OUTSIDE = 0, CUT = 1, INSIDE = 2 };
+
+    //- Lower corner of the first voxel
+    point origin;
+    //- Voxel size in each direction
+    vector spacing;
+    //- Voxels in each direction
+    labelVector n;
+    //- State of each voxel, x fastest
+    List<char> states;
+
+    label size() const { return n.x()*n.y()*n.z(); }
+
+    label index(const label i, const label j, const label k) const
+    {
+        return i + n.x()*(j + n.y()*k);
+    }
+
+    //- Centre of voxel (i, j, k)
+    point centre(const label i, const label j, const label k) const
+    {
+        return point
+        (
+            origin.x() + (i + 0.5)*spacing.x(),
+            origin.y() + (j + 0.5)*spacing.y(),
+            origin.z() + (k + 0.5)*spacing.z()
+        );
+    }
+
+    //- Whether p lies beyond the lattice or in an outside voxel
+    bool outside(const point& p) const
+    {
+        label ijk[3];
+        for (direction d = 0; d < 3; ++d)
+        {
+            const scalar s = (p[d] - origin[d])/spacing[d];
+            if (!(s >= 0 && s < n[d]))
+            {
+                return true;
+            }
+            ijk[d] = label(s);
+        }
+        return states[index(ijk[0], ijk[1], ijk[2])] == OUTSIDE;
+    }
+};
+
+} // End namespace Foam
+
+#endif

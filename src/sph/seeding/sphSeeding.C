@@ -1,0 +1,328 @@
+#include "sphSeeding.H"
+#include "sphParticles.H"
+#include "meshSearch.H"
+#include "treeDataFace.H"
+#include "indexedOctree.H"
+#include "wallPolyPatch.H"
+#include "emptyPolyPatch.H"
+#include "IFstream.H"
+
+namespace
+{
+
+//- Memory the machine can still give, in bytes (0 if unknown)
+double availableMemory()
+{
+    Foam::IFstream is("/proc/meminfo");
+    if (!is.good())
+    {
+        return 0;
+    }
+    std::string line;
+    while (is.getLine(line))
+    {
+        if (line.compare(0, 13, "MemAvailable:") == 0)
+        {
+            return 1024.0*std::stod(line.substr(13));
+        }
+    }
+    return 0;
+}
+
+
+//- Dilate a lattice mask by k voxels along direction d (a running max)
+void dilate
+(
+    Foam::List<char>& mask,
+    const Foam::labelVector& n,
+    const Foam::direction d,
+    const Foam::label k
+)
+{
+    using Foam::label;
+    const label stride = d == 0 ? 1 : (d == 1 ? n.x() : n.x()*n.y());
+    const Foam::List<char> src(mask);
+    const label total = n.x()*n.y()*n.z();
+    for (label idx = 0; idx < total; ++idx)
+    {
+        if (src[idx])
+        {
+            continue;
+        }
+        const label ijk[3] =
+            { idx % n.x(), (idx/n.x()) % n.y(), idx/(n.x()*n.y()) };
+        for (label s = -k; s <= k && !mask[idx]; ++s)
+        {
+            const label c = ijk[d] + s;
+            if (s != 0 && c >= 0 && c < n[d] && src[idx + s*stride])
+            {
+                mask[idx] = 1;
+            }
+        }
+    }
+}
+
+}
+
+
+Foam::sphSeeding::sphSeeding
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const scalar dx,
+    const label nLayers,
+    const volScalarField* alpha
+)
+:
+    nDims(mesh.nSolutionD()),
+    emptyDir(-1),
+    depth(1),
+    waterVolume(0)
+{
+    if (nDims < 2)
+    {
+        FatalErrorInFunction
+            << "The mesh of " << mesh.time().path() << " has "
+            << nDims << " solution direction(s): sphFoam runs 2D meshes"
+            << " (one cell thick, empty front and back) and 3D meshes"
+            << exit(FatalError);
+    }
+
+    // Wall patches are needed: they hold the fluid
+    bool anyWall = false;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        anyWall = anyWall || isA<wallPolyPatch>(pp);
+    }
+    if (!anyWall)
+    {
+        FatalErrorInFunction
+            << "No patch of type wall in " << mesh.boundaryMesh().objectPath()
+            << nl << "    Patches: " << mesh.boundaryMesh().names() << nl
+            << "    types: " << mesh.boundaryMesh().types() << nl
+            << "    sphFoam puts boundary particles behind wall patches;"
+            << " set the type of the solid walls to wall in"
+            << " system/blockMeshDict" << exit(FatalError);
+    }
+
+    const boundBox& bb = mesh.bounds();
+    const Vector<label>& solD = mesh.solutionD();
+
+    mask.n = labelVector(1, 1, 1);
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar span = bb.max()[d] - bb.min()[d];
+        if (solD[d] == -1)
+        {
+            emptyDir = d;
+            depth = span;
+            mask.origin[d] = bb.min()[d];
+            mask.spacing[d] = span;
+        }
+        else
+        {
+            mask.origin[d] = bb.min()[d] - nLayers*dx;
+            mask.spacing[d] = dx;
+            const double count =
+                std::ceil(span/dx - 1e-6) + 2.0*nLayers;
+            if (count > 1e9)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'dx' is " << dx << ": the mesh spans " << span
+                    << " m, which would be " << count << " particles across"
+                    << exit(FatalIOError);
+            }
+            mask.n[d] = label(count);
+        }
+    }
+
+    // Is there memory for the lattice and the particles? Say so before
+    // allocating anything.
+    {
+        const double nLattice = double(mask.n.x())*mask.n.y()*mask.n.z();
+        const double bytes =
+            nLattice*(sizeof(label) + 3*sizeof(char))
+          + nLattice*(sphParticles::bytesPerParticle() + 8*sizeof(scalar));
+        const double avail = availableMemory();
+        if (nLattice > 0.5*labelMax || (avail > 0 && bytes > 0.8*avail))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'dx' is " << dx << ": the seeding lattice over the"
+                << " mesh would have " << nLattice << " points (about "
+                << bytes/1e9 << " GB with the particles), more than this"
+                << " machine can hold (" << avail/1e9 << " GB available)."
+                << nl << "    Use a larger dx" << exit(FatalIOError);
+        }
+    }
+
+    const label nPoints = mask.size();
+    mask.states.setSize(nPoints, sphDomainMask::OUTSIDE);
+
+    // Cell of every lattice point
+    meshSearch search(mesh);
+    labelList cellOf(nPoints, -1);
+    for (label k = 0; k < mask.n.z(); ++k)
+    for (label j = 0; j < mask.n.y(); ++j)
+    for (label i = 0; i < mask.n.x(); ++i)
+    {
+        cellOf[mask.index(i, j, k)] = search.findCell(mask.centre(i, j, k));
+    }
+
+    List<char> inside(nPoints);
+    forAll(inside, idx)
+    {
+        inside[idx] = cellOf[idx] >= 0;
+    }
+
+    // Outside points within nLayers of the inside (Chebyshev distance, so
+    // corners are filled) and inside points next to the outside
+    List<char> nearInside(inside);
+    List<char> outside(nPoints);
+    forAll(outside, idx)
+    {
+        outside[idx] = !inside[idx];
+    }
+    List<char> nearOutside(outside);
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (solD[d] != -1)
+        {
+            dilate(nearInside, mask.n, d, nLayers);
+            dilate(nearOutside, mask.n, d, 1);
+        }
+    }
+
+    // Nearest boundary face (empty and coupled patches excluded) tells
+    // walls from open patches, and which voxels the boundary cuts
+    DynamicList<label> faces;
+    labelList patchOfFace(mesh.nFaces(), -1);
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (isA<emptyPolyPatch>(pp) || pp.coupled())
+        {
+            continue;
+        }
+        forAll(pp, i)
+        {
+            faces.append(pp.start() + i);
+            patchOfFace[pp.start() + i] = pp.index();
+        }
+    }
+    treeBoundBox overall(mesh.points());
+    overall.inflate(1e-4);
+    const indexedOctree<treeDataFace> faceTree
+    (
+        treeDataFace(false, mesh, faces),
+        overall,
+        8,
+        10,
+        3.0
+    );
+
+    scalar halfDiag2 = 0;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (solD[d] != -1) halfDiag2 += sqr(0.5*dx);
+    }
+    const scalar searchRadius2 = sqr((nLayers + 1)*dx)*nDims;
+
+    DynamicList<point> boundary;
+    DynamicList<point> fluid;
+    labelVector fluidMin(labelMax, labelMax, labelMax);
+    labelVector fluidMax(-1, -1, -1);
+
+    for (label k = 0; k < mask.n.z(); ++k)
+    for (label j = 0; j < mask.n.y(); ++j)
+    for (label i = 0; i < mask.n.x(); ++i)
+    {
+        const label idx = mask.index(i, j, k);
+        const point p = mask.centre(i, j, k);
+        const bool in = inside[idx];
+        const bool nearWall = in ? nearOutside[idx] : nearInside[idx];
+
+        char state = in ? sphDomainMask::INSIDE : sphDomainMask::OUTSIDE;
+        if (nearWall)
+        {
+            const pointIndexHit hit = faceTree.findNearest(p, searchRadius2);
+            if (hit.hit())
+            {
+                const label facei = faces[hit.index()];
+                if (magSqr(hit.hitPoint() - p) < halfDiag2)
+                {
+                    state = sphDomainMask::CUT;
+                }
+                const polyPatch& pp =
+                    mesh.boundaryMesh()[patchOfFace[facei]];
+                if (!in && isA<wallPolyPatch>(pp))
+                {
+                    boundary.append(p);
+                }
+            }
+        }
+        mask.states[idx] = state;
+
+        if (in && alpha && (*alpha)[cellOf[idx]] > 0.5)
+        {
+            fluid.append(p);
+            const labelVector ijk(i, j, k);
+            fluidMin = min(fluidMin, ijk);
+            fluidMax = max(fluidMax, ijk);
+        }
+    }
+
+    boundaryPoints.transfer(boundary);
+    fluidPoints.transfer(fluid);
+
+    if (alpha)
+    {
+        const scalarField& V = mesh.V();
+        forAll(V, celli)
+        {
+            waterVolume += (*alpha)[celli]*V[celli];
+        }
+        waterVolume /= depth;
+
+        if (fluidPoints.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "No fluid particle: no lattice point of spacing dx = "
+                << dx << " falls in a cell with " << alpha->name()
+                << " > 0.5 (water volume " << waterVolume << ")."
+                << " Use a smaller dx" << exit(FatalIOError);
+        }
+
+        const label minAcross = 4;
+        for (direction d = 0; d < 3; ++d)
+        {
+            const label across = fluidMax[d] - fluidMin[d] + 1;
+            if (solD[d] != -1 && across < minAcross)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'dx' is " << dx << ": the water is only "
+                    << across << " particle(s) across in direction "
+                    << vector::componentNames[d] << "; at least " << minAcross
+                    << " are needed. Use dx <= "
+                    << (across*dx)/minAcross << exit(FatalIOError);
+            }
+        }
+    }
+}
+
+
+Foam::boundBox Foam::sphSeeding::latticeBox() const
+{
+    point lo = mask.origin;
+    point hi = mask.origin;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (label(d) == emptyDir)
+        {
+            lo[d] = hi[d] = mask.origin[d] + 0.5*mask.spacing[d];
+        }
+        else
+        {
+            hi[d] += mask.n[d]*mask.spacing[d];
+        }
+    }
+    return boundBox(lo, hi);
+}

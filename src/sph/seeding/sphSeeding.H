@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphSeeding
+
+Description
+    Seeds SPH particles from an OpenFOAM case: fluid particles on a lattice
+    of spacing dx wherever the volume fraction (0/alpha.water from
+    setFields) is above 0.5, and dynamic boundary particles on the same
+    lattice in the layers behind every patch of type wall (corners and
+    holes in the mesh included). Patches of other types (the atmosphere)
+    are left open. The lattice starts dx/2 inside the mesh's bounding box,
+    so fluid and boundary particles are dx apart at walls aligned with it.
+
+    2D cases (one cell thick with empty patches) get a single lattice plane
+    at the middle of the empty direction.
+
+SourceFiles
+    sphSeeding.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphSeeding_H
+#define sphSeeding_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "sphDomainMask.H"
+
+namespace Foam
+{
+
+class sphSeeding
+{
+public:
+
+    // Results
+
+        //- 2 or 3
+        label nDims;
+
+        //- The empty direction of a 2D case (-1 in 3D)
+        label emptyDir;
+
+        //- Thickness along the empty direction (1 in 3D)
+        scalar depth;
+
+        pointField fluidPoints;
+        pointField boundaryPoints;
+
+        //- Water volume of the alpha field (per unit depth in 2D)
+        scalar waterVolume;
+
+        //- The lattice and which of its voxels lie inside the mesh
+        sphDomainMask mask;
+
+    // Constructors
+
+        //- Seed with nLayers boundary layers. alpha may be null: then only
+        //  the boundary particles and the mask are made (a restart).
+        //  dict is the settings dictionary named in errors about dx.
+        sphSeeding
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const scalar dx,
+            const label nLayers,
+            const volScalarField* alpha
+        );
+
+    // Member Functions
+
+        //- Box holding every lattice point (collapsed in the empty direction)
+        boundBox latticeBox() const;
+};
+
+} // End namespace Foam
+
+#endif

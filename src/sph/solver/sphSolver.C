@@ -1,0 +1,619 @@
+#include "sphSolver.H"
+#include "sphStateIO.H"
+#include "uniformDimensionedFields.H"
+#include "volFields.H"
+#include "IFstream.H"
+#include <chrono>
+#include <ctime>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace
+{
+
+double wallSeconds()
+{
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+double cpuSeconds()
+{
+    return double(std::clock())/CLOCKS_PER_SEC;
+}
+
+//- Peak resident memory of this process in bytes (0 if unknown)
+double peakMemory()
+{
+    Foam::IFstream is("/proc/self/status");
+    std::string line;
+    while (is.good() && is.getLine(line))
+    {
+        if (line.compare(0, 6, "VmHWM:") == 0)
+        {
+            return 1024.0*std::stod(line.substr(6));
+        }
+    }
+    return 0;
+}
+
+}
+
+
+Foam::IOdictionary Foam::sphSolver::readProperties(const Time& runTime)
+{
+    IOobject io
+    (
+        "sphProperties",
+        runTime.constant(),
+        runTime,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        FatalErrorInFunction
+            << "Cannot find " << io.objectPath() << nl
+            << "    sphFoam needs this dictionary; only the particle spacing"
+            << " is required, e.g." << nl << nl
+            << "    dx 0.005;    // initial particle spacing [m]" << nl << nl
+            << "    Every other entry has a default (see the log of a run)."
+            << exit(FatalError);
+    }
+    return IOdictionary(io);
+}
+
+
+Foam::sphSolver::sphSolver(Time& runTime, const fvMesh& mesh)
+:
+    runTime_(runTime),
+    mesh_(mesh),
+    properties_(readProperties(runTime)),
+    params_(properties_),
+    g_(Zero),
+    nLayers_(params_.nBoundaryLayers(mesh.nSolutionD())),
+    search_(mesh),
+    cloudName_("sphCloud"),
+    step_(0),
+    writeOrigin_(runTime.startTime().value()),
+    nFluidInitial_(0),
+    nLost_(0),
+    stepsThisRun_(0),
+    loopSeconds_(0),
+    loopCpuSeconds_(0)
+{
+    uniformDimensionedVectorField gField
+    (
+        IOobject
+        (
+            "g",
+            runTime.constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+    g_ = gField.value();
+
+    // The empty direction of a 2D case carries no gravity
+    const Vector<label>& solD = mesh.solutionD();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (solD[d] == -1)
+        {
+            g_[d] = 0;
+        }
+    }
+
+    sphParticles fluid;
+    sphParticles boundary;
+    scalar c0 = 0;
+
+    if (sphStateIO::cloudExists(mesh, cloudName_))
+    {
+        restart(fluid, boundary, c0);
+    }
+    else
+    {
+        seed(fluid, boundary, c0);
+    }
+
+    const label nDims = seeding_->nDims;
+    params_.addDerived("nDims", Foam::name(nDims));
+    params_.addDerived("h", Foam::name(params_.h(nDims)));
+    params_.addDerived("c0", Foam::name(c0));
+    params_.addDerived("boundaryLayers", Foam::name(nLayers_));
+    params_.addDerived
+    (
+        "particleMass",
+        Foam::name(boundary.m.empty() ? 0 : boundary.m[0])
+        + (nDims == 2 ? " kg/m" : " kg")
+    );
+
+    system_.reset
+    (
+        new sphSystem
+        (
+            params_,
+            nDims,
+            g_,
+            c0,
+            seeding_->latticeBox(),
+            std::move(fluid),
+            std::move(boundary)
+        )
+    );
+
+    params_.report(Info);
+
+    Info<< "Particles: " << system_->fluid.size() << " fluid, "
+        << system_->boundary.size() << " boundary" << nl << endl;
+
+    if (step_ == 0)
+    {
+        sphSystem& s = system_();
+        s.prepare();
+        sphStateIO::writeBoundaryVTK(mesh_, "sphBoundary", s.boundary);
+        write();
+    }
+}
+
+
+void Foam::sphSolver::seed
+(
+    sphParticles& fluid,
+    sphParticles& boundary,
+    scalar& c0
+)
+{
+    // Seeding only from the first time of the case: anything else is a
+    // restart, which needs a cloud
+    const instantList times = runTime_.times();
+    scalar firstTime = VGREAT;
+    for (const instant& t : times)
+    {
+        if (t.name() != runTime_.constant())
+        {
+            firstTime = min(firstTime, t.value());
+        }
+    }
+    if (runTime_.value() > firstTime + SMALL)
+    {
+        FatalErrorInFunction
+            << "No " << cloudName_ << " in time " << runTime_.timeName()
+            << " of " << runTime_.path() << " to restart from." << nl
+            << "    sphFoam seeds particles only at the first time ("
+            << firstTime << "); set startFrom startTime (or firstTime) in "
+            << runTime_.controlDict().name() << " or start from a time that"
+            << " sphFoam wrote" << exit(FatalError);
+    }
+
+    IOobject alphaIO
+    (
+        params_.alphaField,
+        runTime_.timeName(),
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!alphaIO.typeHeaderOk<volScalarField>(true))
+    {
+        FatalErrorInFunction
+            << "Cannot find " << alphaIO.objectPath() << nl
+            << "    sphFoam seeds the water where " << params_.alphaField
+            << " > 0.5. Create it as for interFoam: copy the .orig file if"
+            << " there is one, then run setFields (system/setFieldsDict)."
+            << exit(FatalError);
+    }
+    const volScalarField alpha(alphaIO, mesh_);
+    if (max(alpha.primitiveField()) <= 0.5)
+    {
+        FatalErrorInFunction
+            << "No water in " << alphaIO.objectPath() << ": "
+            << params_.alphaField << " is nowhere above 0.5 (max "
+            << max(alpha.primitiveField()) << ")." << nl
+            << "    Run setFields (system/setFieldsDict) to put the water in"
+            << exit(FatalError);
+    }
+
+    seeding_.reset
+    (
+        new sphSeeding(mesh_, params_.dict(), params_.dx, nLayers_, &alpha)
+    );
+    const sphSeeding& S = seeding_();
+    const scalar dx = params_.dx;
+    const label nDims = S.nDims;
+    const scalar rho0 = params_.rho0;
+    const scalar mass = rho0*std::pow(dx, nDims);
+
+    // Height of the water along gravity
+    const scalar magG = mag(g_);
+    const vector up = magG > 0 ? -g_/magG : vector(Zero);
+    scalar top = -GREAT, bottom = GREAT;
+    for (const point& p : S.fluidPoints)
+    {
+        top = max(top, up & p);
+        bottom = min(bottom, up & p);
+    }
+    top += 0.5*dx;
+    bottom -= 0.5*dx;
+    const scalar H = top - bottom;
+
+    c0 = params_.c0;
+    if (c0 <= 0)
+    {
+        if (magG <= 0)
+        {
+            FatalIOErrorInFunction(params_.dict())
+                << "Without gravity the sound speed cannot be derived from"
+                << " the dam-break speed 2 sqrt(g H): give c0 [m/s]"
+                << exit(FatalIOError);
+        }
+        c0 = params_.coefSound*2*std::sqrt(magG*H);
+    }
+    const taitEquationOfState eos(rho0, c0, params_.gamma);
+
+    // Hydrostatic initial density; boundary never below rho0
+    auto hydrostatic = [&](const point& p)
+    {
+        return eos.rho(rho0*magG*max(top - (up & p), scalar(0)));
+    };
+
+    fluid.setSize(S.fluidPoints.size());
+    forAll(S.fluidPoints, i)
+    {
+        fluid.r[i] = S.fluidPoints[i];
+        fluid.u[i] = Zero;
+        fluid.uPrev[i] = Zero;
+        fluid.rho[i] = hydrostatic(fluid.r[i]);
+        fluid.rhoPrev[i] = fluid.rho[i];
+        fluid.m[i] = mass;
+        fluid.id[i] = i;
+    }
+
+    boundary.setSize(S.boundaryPoints.size());
+    forAll(S.boundaryPoints, i)
+    {
+        boundary.r[i] = S.boundaryPoints[i];
+        boundary.u[i] = Zero;
+        boundary.uPrev[i] = Zero;
+        boundary.rho[i] = max(hydrostatic(boundary.r[i]), rho0);
+        boundary.rhoPrev[i] = boundary.rho[i];
+        boundary.m[i] = mass;
+        boundary.id[i] = i;
+    }
+
+    nFluidInitial_ = fluid.size();
+
+    const scalar latticeMass = sum(fluid.m);
+    const scalar waterMass = rho0*S.waterVolume;
+    Info<< "Seeding from " << params_.alphaField << " (time "
+        << runTime_.timeName() << "):" << nl
+        << "    water volume " << S.waterVolume
+        << (nDims == 2 ? " m^2 (per unit depth)" : " m^3")
+        << ", height " << H << " m" << nl
+        << "    fluid particles " << fluid.size() << ", mass " << latticeMass
+        << ", rho0 x water volume " << waterMass << ", mass error "
+        << 100*(latticeMass - waterMass)/waterMass << " %" << nl
+        << "    boundary particles " << boundary.size() << " in " << nLayers_
+        << " layers" << nl << endl;
+}
+
+
+void Foam::sphSolver::restart
+(
+    sphParticles& fluid,
+    sphParticles& boundary,
+    scalar& c0
+)
+{
+    const dictionary state(sphStateIO::readState(mesh_));
+
+    seeding_.reset
+    (
+        new sphSeeding(mesh_, params_.dict(), params_.dx, nLayers_, nullptr)
+    );
+
+    sphStateIO::readCloud(mesh_, cloudName_, fluid);
+
+    boundary.setSize(seeding_->boundaryPoints.size());
+    const label nBoundary = state.get<label>("nBoundary");
+    if (nBoundary != boundary.size())
+    {
+        FatalIOErrorInFunction(state)
+            << "The mesh and dx give " << boundary.size() << " boundary"
+            << " particles, the run being restarted had " << nBoundary
+            << ": mesh or sphProperties changed since it was written"
+            << exit(FatalIOError);
+    }
+    const scalar mass = state.get<scalar>("particleMass");
+    forAll(boundary.r, i)
+    {
+        boundary.r[i] = seeding_->boundaryPoints[i];
+        boundary.u[i] = Zero;
+        boundary.uPrev[i] = Zero;
+        boundary.m[i] = mass;
+        boundary.id[i] = i;
+    }
+    sphStateIO::readBoundary(mesh_, boundary);
+
+    c0 = state.get<scalar>("c0");
+    step_ = state.get<label>("step");
+    writeOrigin_ = state.get<scalar>("writeOrigin");
+    nFluidInitial_ = state.get<label>("nFluidInitial");
+    nLost_ = state.get<label>("nLost");
+
+    // The exact time (the folder name is rounded)
+    runTime_.setTime(state.get<scalar>("time"), state.get<label>("timeIndex"));
+
+    Info<< "Restart from " << cloudName_ << " at time " << runTime_.timeName()
+        << ", step " << step_ << ": " << fluid.size() << " fluid particles"
+        << nl << endl;
+}
+
+
+Foam::scalar Foam::sphSolver::chooseDeltaT(scalar& target) const
+{
+    const sphSystem& s = system_();
+    scalar dt = s.cflDeltaT(rates_);
+    if (step_ == 0)
+    {
+        dt = min(dt, runTime_.deltaTValue());
+    }
+    dt = min
+    (
+        dt,
+        runTime_.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT)
+    );
+
+    // Land exactly on the next write time and on endTime
+    const scalar t = runTime_.value();
+    target = runTime_.endTime().value();
+    if
+    (
+        runTime_.controlDict().get<word>("writeControl")
+     == "adjustableRunTime"
+    )
+    {
+        const scalar dtw =
+            runTime_.controlDict().get<scalar>("writeInterval");
+        label k = label(std::floor((t - writeOrigin_)/dtw + 1e-6));
+        scalar next = writeOrigin_ + (k + 1)*dtw;
+        if (next <= t)
+        {
+            next = writeOrigin_ + (k + 2)*dtw;
+        }
+        target = min(target, next);
+    }
+
+    const scalar remaining = target - t;
+    if (dt >= remaining)
+    {
+        return remaining;
+    }
+    if (dt > 0.5*remaining)
+    {
+        // Two even steps instead of a long and a tiny one
+        return 0.5*remaining;
+    }
+    return dt;
+}
+
+
+void Foam::sphSolver::removeLostParticles()
+{
+    sphSystem& s = system_();
+    const sphDomainMask& mask = seeding_->mask;
+
+    DynamicList<label> lost;
+    forAll(s.fluid.r, i)
+    {
+        if (mask.outside(s.fluid.r[i]))
+        {
+            lost.append(i);
+        }
+    }
+    if (lost.empty())
+    {
+        return;
+    }
+
+    for (const label i : lost)
+    {
+        Info<< "Particle " << s.fluid.id[i] << " left the mesh at "
+            << s.fluid.r[i] << " (time " << runTime_.timeName()
+            << "): removed" << endl;
+    }
+    s.removeFluid(lost);
+    nLost_ += lost.size();
+
+    if (nLost_ > params_.maxLostFraction*nFluidInitial_)
+    {
+        FatalErrorInFunction
+            << "At time " << runTime_.timeName() << " " << nLost_ << " of "
+            << nFluidInitial_ << " fluid particles have left the mesh, more"
+            << " than maxLostFraction " << params_.maxLostFraction
+            << " (constant/sphProperties)." << nl
+            << "    Check that the walls are of type wall, or reduce CFL."
+            << " Times written so far are complete." << exit(FatalError);
+    }
+}
+
+
+void Foam::sphSolver::write()
+{
+    const sphSystem& s = system_();
+
+    const label nMoved =
+        sphStateIO::writeCloud(mesh_, search_, cloudName_, s.fluid);
+    sphStateIO::writeBoundary(mesh_, s.boundary);
+
+    dictionary state;
+    state.add("time", runTime_.value());
+    state.add("timeIndex", runTime_.timeIndex());
+    state.add("step", step_);
+    state.add("writeOrigin", writeOrigin_);
+    state.add("c0", s.eos.c0());
+    state.add("particleMass", s.boundary.m.empty() ? 0 : s.boundary.m[0]);
+    state.add("nFluidInitial", nFluidInitial_);
+    state.add("nLost", nLost_);
+    state.add("nBoundary", s.boundary.size());
+    sphStateIO::writeState(mesh_, state);
+
+    Info<< "Writing " << cloudName_ << " at time " << runTime_.timeName()
+        << ": " << s.fluid.size() << " particles";
+    if (nMoved)
+    {
+        Info<< " (" << nMoved << " just outside the walls placed in the"
+            << " nearest cell for the cloud's positions)";
+    }
+    Info<< endl;
+}
+
+
+void Foam::sphSolver::log(const clockTime& clock) const
+{
+    const scalar t = runTime_.value();
+    const scalar t0 = runTime_.startTime().value();
+    const scalar tEnd = runTime_.endTime().value();
+    const double elapsed = clock.elapsedTime();
+    const double left =
+        t > t0 ? elapsed*(tEnd - t)/(t - t0) : 0;
+
+    Info<< "Time = " << runTime_.timeName() << nl
+        << "deltaT = " << runTime_.deltaTValue()
+        << "  step = " << step_
+        << "  particles = " << system_->fluid.size()
+        << " (lost " << nLost_ << ")" << nl
+        << "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
+        << "  ClockTime = " << runTime_.elapsedClockTime() << " s"
+        << "  EstimatedTimeLeft = " << label(left + 0.5) << " s"
+        << nl << endl;
+}
+
+
+void Foam::sphSolver::run(const label maxSteps)
+{
+    sphSystem& s = system_();
+    const clockTime clock;
+
+    Info<< "Starting time loop" << nl << endl;
+
+    const double wall0 = wallSeconds();
+    const double cpu0 = cpuSeconds();
+
+    while (runTime_.run() && (maxSteps < 0 || stepsThisRun_ < maxSteps))
+    {
+        s.sortFluid();
+        if (params_.shepardSteps > 0 && step_ > 0
+         && step_ % params_.shepardSteps == 0)
+        {
+            s.shepardFilter();
+        }
+        s.updatePressure();
+        s.computeRates(rates_);
+
+        scalar target = 0;
+        const scalar dt = chooseDeltaT(target);
+        if (!(dt > 0) || !std::isfinite(dt))
+        {
+            FatalErrorInFunction
+                << "Time step " << dt << " at time " << runTime_.timeName()
+                << ": the run is unstable (rates not finite)."
+                << " Times written so far are complete." << exit(FatalError);
+        }
+
+        const bool lands = (dt == target - runTime_.value());
+        runTime_.setDeltaT(dt, false);
+        ++runTime_;
+        if (lands)
+        {
+            runTime_.setTime(target, runTime_.timeIndex());
+        }
+
+        const bool euler = (step_ % params_.verletSteps == 0);
+        const label bad = s.advance(rates_, dt, euler);
+        ++step_;
+        ++stepsThisRun_;
+
+        if (bad >= 0)
+        {
+            FatalErrorInFunction
+                << "The run became unstable at time " << runTime_.timeName()
+                << " (step " << step_ << "): fluid particle "
+                << s.fluid.id[bad] << " at " << s.fluid.r[bad]
+                << " has velocity " << s.fluid.u[bad] << " and density "
+                << s.fluid.rho[bad] << " (allowed "
+                << params_.minDensityRatio*params_.rho0 << " to "
+                << params_.maxDensityRatio*params_.rho0 << ")." << nl
+                << "    This state is not written; times written so far are"
+                << " complete. Reduce CFL or check the case."
+                << exit(FatalError);
+        }
+
+        removeLostParticles();
+
+        if (runTime_.writeTime())
+        {
+            s.updatePressure();
+            write();
+        }
+        runTime_.write();
+
+        if (step_ % params_.logInterval == 0 || runTime_.writeTime())
+        {
+            log(clock);
+        }
+    }
+
+    loopSeconds_ += wallSeconds() - wall0;
+    loopCpuSeconds_ += cpuSeconds() - cpu0;
+}
+
+
+void Foam::sphSolver::reportPerformance() const
+{
+    const sphSystem& s = system_();
+
+    scalarField sumW, nNeighbours;
+    vectorField sumGradW;
+    tensorField sumMoment;
+    s.kernel->kernelSums(s, sumW, sumGradW, sumMoment, nNeighbours);
+
+    const label nF = s.fluid.size();
+    const label nB = s.boundary.size();
+    const double particleSteps = double(nF)*stepsThisRun_;
+
+    // Memory held per particle: particle arrays, rates, cell lists, mask
+    const double bytes =
+        double(nF + nB)*sphParticles::bytesPerParticle()
+      + double(nF)*(2*sizeof(vector) + sizeof(scalar))
+      + double(nB)*sizeof(scalar)
+      + s.fluidCells.byteSize() + s.boundaryCells.byteSize()
+      + seeding_->mask.size();
+
+    int nThreads = 1;
+    #ifdef _OPENMP
+    nThreads = omp_get_max_threads();
+    #endif
+
+    Info<< "Performance:" << nl
+        << "    threads                 " << nThreads << nl
+        << "    fluid particles         " << nF << nl
+        << "    boundary particles      " << nB << nl
+        << "    neighbours per fluid    "
+        << (nF ? sum(nNeighbours)/nF : 0) << nl
+        << "    steps                   " << stepsThisRun_ << nl
+        << "    loop wall time          " << loopSeconds_ << " s" << nl
+        << "    loop CPU time           " << loopCpuSeconds_ << " s" << nl
+        << "    particle-steps/s (wall) "
+        << (loopSeconds_ > 0 ? particleSteps/loopSeconds_ : 0) << nl
+        << "    particle-steps/CPU-s    "
+        << (loopCpuSeconds_ > 0 ? particleSteps/loopCpuSeconds_ : 0) << nl
+        << "    bytes per particle      " << bytes/max(nF + nB, 1) << nl
+        << "    peak memory per particle "
+        << peakMemory()/max(nF + nB, 1) << " bytes" << nl << endl;
+}

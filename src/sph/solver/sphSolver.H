@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphSolver
+
+Description
+    A WCSPH run on an OpenFOAM case: reads constant/sphProperties and
+    constant/g, seeds the particles from the mesh and the water volume
+    fraction (or restarts from the cloud of the start time), and steps in
+    time with OpenFOAM's Time, writing at its write times.
+
+    Time step: CFL conditions of Monaghan & Kos, limited by maxDeltaT of
+    controlDict if given; controlDict's deltaT bounds the first step. With
+    writeControl adjustableRunTime the steps land exactly on write times
+    and on endTime, as interFoam does, so both solvers share time folders.
+
+SourceFiles
+    sphSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphSolver_H
+#define sphSolver_H
+
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "meshSearch.H"
+#include "sphParameters.H"
+#include "sphSystem.H"
+#include "sphSeeding.H"
+#include "clockTime.H"
+
+namespace Foam
+{
+
+class sphSolver
+{
+    // Private Data
+
+        Time& runTime_;
+        const fvMesh& mesh_;
+        IOdictionary properties_;
+        sphParameters params_;
+        vector g_;
+        label nLayers_;
+        autoPtr<sphSeeding> seeding_;
+        autoPtr<sphSystem> system_;
+        meshSearch search_;
+        sphRates rates_;
+
+        word cloudName_;
+
+        //- Steps taken since the run began (restarts included)
+        label step_;
+        //- Origin of the write schedule
+        scalar writeOrigin_;
+        //- Fluid particles at the start, and lost since
+        label nFluidInitial_;
+        label nLost_;
+
+        //- Performance counters of this session
+        label stepsThisRun_;
+        double loopSeconds_;
+        double loopCpuSeconds_;
+
+    // Private Member Functions
+
+        static IOdictionary readProperties(const Time& runTime);
+
+        //- Fresh particles from the water of the start time
+        void seed(sphParticles& fluid, sphParticles& boundary, scalar& c0);
+
+        void restart(sphParticles& fluid, sphParticles& boundary, scalar& c0);
+
+        //- Time step for this step (CFL, limits, landing on writes)
+        scalar chooseDeltaT(scalar& target) const;
+
+        void removeLostParticles();
+
+        void write();
+
+        void log(const clockTime& clock) const;
+
+public:
+
+    sphSolver(Time& runTime, const fvMesh& mesh);
+
+    // Member Functions
+
+        const sphSystem& system() const { return system_(); }
+
+        //- Run to endTime (or maxSteps steps, if >= 0)
+        void run(const label maxSteps = -1);
+
+        //- Write particle counts, neighbours and speed
+        void reportPerformance() const;
+};
+
+} // End namespace Foam
+
+#endif
