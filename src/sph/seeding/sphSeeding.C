@@ -159,7 +159,9 @@ Foam::sphSeeding::sphSeeding
     mask.states.setSize(nPoints, sphDomainMask::OUTSIDE);
 
     // Cell of every lattice point
-    meshSearch search(mesh);
+    // Face planes: exact for the convex cells of blockMesh meshes, and much
+    // faster than the tet decomposition
+    meshSearch search(mesh, polyMesh::FACE_PLANES);
     labelList cellOf(nPoints, -1);
     for (label k = 0; k < mask.n.z(); ++k)
     for (label j = 0; j < mask.n.y(); ++j)

@@ -74,7 +74,7 @@ Foam::sphSolver::sphSolver(Time& runTime, const fvMesh& mesh)
     params_(properties_),
     g_(Zero),
     nLayers_(params_.nBoundaryLayers(mesh.nSolutionD())),
-    search_(mesh),
+    search_(mesh, polyMesh::FACE_PLANES),
     cloudName_("sphCloud"),
     step_(0),
     writeOrigin_(runTime.startTime().value()),
