@@ -66,7 +66,12 @@ Foam::IOdictionary Foam::sphSolver::readProperties(const Time& runTime)
 }
 
 
-Foam::sphSolver::sphSolver(Time& runTime, const fvMesh& mesh)
+Foam::sphSolver::sphSolver
+(
+    Time& runTime,
+    const fvMesh& mesh,
+    const startMode mode
+)
 :
     runTime_(runTime),
     mesh_(mesh),
@@ -111,7 +116,11 @@ Foam::sphSolver::sphSolver(Time& runTime, const fvMesh& mesh)
     sphParticles boundary;
     scalar c0 = 0;
 
-    if (sphStateIO::cloudExists(mesh, cloudName_))
+    if
+    (
+        mode == startMode::restartOrSeed
+     && sphStateIO::cloudExists(mesh, cloudName_)
+    )
     {
         restart(fluid, boundary, c0);
     }

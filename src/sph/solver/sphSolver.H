@@ -82,7 +82,16 @@ class sphSolver
 
 public:
 
-    sphSolver(Time& runTime, const fvMesh& mesh);
+    //- How to start: restart from the cloud of the start time if there is
+    //  one (else seed), or always seed afresh
+    enum class startMode { restartOrSeed, seed };
+
+    sphSolver
+    (
+        Time& runTime,
+        const fvMesh& mesh,
+        const startMode mode = startMode::restartOrSeed
+    );
 
     // Member Functions
 

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Particle systems for the unit tests: lattices and random sets of fluid
+    particles in a box, without a mesh.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphTestSystems_H
+#define sphTestSystems_H
+
+#include "sphSystem.H"
+#include "IStringStream.H"
+#include "Random.H"
+
+namespace Foam
+{
+namespace sphTest
+{
+
+//- Settings as constant/sphProperties would give them
+inline dictionary settings(const string& entries)
+{
+    IStringStream is(entries);
+    return dictionary(is);
+}
+
+//- n^nDims fluid particles of spacing dx from the origin (z = 0 in 2D),
+//  density rho0 and mass rho0 dx^nDims; jitter (fraction of dx) moves
+//  each particle at random, and random velocities of size uMax are given
+inline sphParticles lattice
+(
+    const label nDims,
+    const label n,
+    const scalar dx,
+    const scalar rho0,
+    const scalar jitter = 0,
+    const scalar uMax = 0,
+    const label seed = 1
+)
+{
+    Random rnd(seed);
+    const label nz = nDims == 3 ? n : 1;
+    sphParticles p;
+    p.setSize(n*n*nz);
+    label k = 0;
+    for (label iz = 0; iz < nz; ++iz)
+    for (label iy = 0; iy < n; ++iy)
+    for (label ix = 0; ix < n; ++ix)
+    {
+        point r((ix + 0.5)*dx, (iy + 0.5)*dx, nDims == 3 ? (iz + 0.5)*dx : 0);
+        vector u(Zero);
+        for (label d = 0; d < nDims; ++d)
+        {
+            r[d] += jitter*dx*(rnd.sample01<scalar>() - 0.5);
+            u[d] = uMax*(2*rnd.sample01<scalar>() - 1);
+        }
+        p.r[k] = r;
+        p.u[k] = u;
+        p.uPrev[k] = u;
+        p.rho[k] = rho0*(1 + 0.01*jitter*(rnd.sample01<scalar>() - 0.5));
+        p.rhoPrev[k] = p.rho[k];
+        p.m[k] = rho0*std::pow(dx, nDims);
+        p.id[k] = k;
+        ++k;
+    }
+    return p;
+}
+
+//- Box holding a lattice of n particles of spacing dx
+inline boundBox latticeBox(const label nDims, const label n, const scalar dx)
+{
+    return boundBox
+    (
+        point(-dx, -dx, nDims == 3 ? -dx : 0),
+        point((n + 1)*dx, (n + 1)*dx, nDims == 3 ? (n + 1)*dx : 0)
+    );
+}
+
+} // End namespace sphTest
+} // End namespace Foam
+
+#endif

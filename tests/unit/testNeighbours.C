@@ -1,0 +1,78 @@
+// The cell-linked list finds exactly the neighbours a brute-force search
+// finds, on random particle sets in 2D and 3D.
+#include <catch2/catch.hpp>
+#include "cellLinkedList.H"
+#include "Random.H"
+#include <set>
+
+using namespace Foam;
+
+TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
+{
+    for (const label nDims : {2, 3})
+    {
+        Random rnd(17 + nDims);
+        const label n = 3000;
+        const scalar support = 0.07;
+        const point lo(-0.1, 0.2, 0);
+        const point hi(0.5, 0.55, nDims == 3 ? 0.3 : 0);
+
+        sphParticles p;
+        p.setSize(n);
+        forAll(p.r, i)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                p.r[i][d] = lo[d] + (hi[d] - lo[d])*rnd.sample01<scalar>();
+            }
+            p.u[i] = p.uPrev[i] = Zero;
+            p.rho[i] = p.rhoPrev[i] = p.m[i] = 1;
+            p.id[i] = i;
+        }
+        const pointField original(p.r);
+
+        cellLinkedList cells(boundBox(lo, hi), support);
+        cells.build(p);
+
+        // Sorted by cell, and still the same particles
+        for (label i = 1; i < n; ++i)
+        {
+            REQUIRE(p.cell[i - 1] <= p.cell[i]);
+        }
+
+        label pairs = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            REQUIRE(p.r[i] == original[p.id[i]]);
+
+            std::set<label> fromCells, brute;
+            cells.forNeighbours
+            (
+                p.cell[i],
+                [&](const label j)
+                {
+                    if (j != i && mag(p.r[i] - p.r[j]) < support)
+                    {
+                        fromCells.insert(p.id[j]);
+                    }
+                }
+            );
+            for (label j = 0; j < n; ++j)
+            {
+                if (j != i && mag(p.r[i] - p.r[j]) < support)
+                {
+                    brute.insert(p.id[j]);
+                }
+            }
+            pairs += brute.size();
+            if (fromCells != brute)
+            {
+                FAIL("particle " << p.id[i] << " in " << nDims
+                    << "D: cell list finds " << fromCells.size()
+                    << " neighbours, brute force " << brute.size());
+            }
+        }
+        INFO(nDims << "D: " << pairs << " neighbour pairs");
+        CHECK(pairs > 10*n);
+    }
+}
