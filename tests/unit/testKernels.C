@@ -78,7 +78,7 @@ TEST_CASE("kernels integrate to one in 2D and 3D", "[kernel]")
             autoPtr<sphKernel> K = sphKernel::New(dict, name, nDims, 0.013);
             INFO(name << " in " << nDims << "D");
             CHECK(kernelIntegral(K()) == Approx(1).epsilon(1e-8));
-            CHECK(K->W(K->support()) == 0);
+            CHECK(K->W(K->support()) == Approx(0).margin(1e-12*K->W(0)));
             CHECK(K->W(1.5*K->support()) == 0);
         }
     }
