@@ -116,11 +116,10 @@ Foam::sphSolver::sphSolver
     sphParticles boundary;
     scalar c0 = 0;
 
-    if
-    (
+    const bool restarting =
         mode == startMode::restartOrSeed
-     && sphStateIO::cloudExists(mesh, cloudName_)
-    )
+     && sphStateIO::cloudExists(mesh, cloudName_);
+    if (restarting)
     {
         restart(fluid, boundary, c0);
     }
@@ -160,7 +159,7 @@ Foam::sphSolver::sphSolver
     Info<< "Particles: " << system_->fluid.size() << " fluid, "
         << system_->boundary.size() << " boundary" << nl << endl;
 
-    if (step_ == 0)
+    if (!restarting)
     {
         sphSystem& s = system_();
         s.prepare();
@@ -347,6 +346,12 @@ void Foam::sphSolver::restart
         boundary.m[i] = mass;
         boundary.id[i] = i;
     }
+    // In the order the run wrote them: sorted by cell as sphSystem sorts
+    cellLinkedList
+    (
+        seeding_->latticeBox(),
+        2*params_.h(seeding_->nDims)
+    ).build(boundary);
     sphStateIO::readBoundary(mesh_, boundary);
 
     c0 = state.get<scalar>("c0");
