@@ -194,31 +194,34 @@ Foam::sphSeeding::sphSeeding
         }
     }
 
-    // Nearest boundary face (empty and coupled patches excluded) tells
-    // walls from open patches, and which voxels the boundary cuts
-    DynamicList<label> faces;
-    labelList patchOfFace(mesh.nFaces(), -1);
+    // Nearest wall and nearest open boundary face (empty and coupled
+    // patches excluded): a point behind a wall is nearer to a wall face
+    // than to any open face, and a face within half a voxel diagonal
+    // cuts the voxel
+    DynamicList<label> wallFaces;
+    DynamicList<label> openFaces;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
         if (isA<emptyPolyPatch>(pp) || pp.coupled())
         {
             continue;
         }
+        DynamicList<label>& faces =
+            isA<wallPolyPatch>(pp) ? wallFaces : openFaces;
         forAll(pp, i)
         {
             faces.append(pp.start() + i);
-            patchOfFace[pp.start() + i] = pp.index();
         }
     }
     treeBoundBox overall(mesh.points());
     overall.inflate(1e-4);
-    const indexedOctree<treeDataFace> faceTree
+    const indexedOctree<treeDataFace> wallTree
     (
-        treeDataFace(false, mesh, faces),
-        overall,
-        8,
-        10,
-        3.0
+        treeDataFace(false, mesh, wallFaces), overall, 8, 10, 3.0
+    );
+    const indexedOctree<treeDataFace> openTree
+    (
+        treeDataFace(false, mesh, openFaces), overall, 8, 10, 3.0
     );
 
     scalar halfDiag2 = 0;
@@ -245,20 +248,22 @@ Foam::sphSeeding::sphSeeding
         char state = in ? sphDomainMask::INSIDE : sphDomainMask::OUTSIDE;
         if (nearWall)
         {
-            const pointIndexHit hit = faceTree.findNearest(p, searchRadius2);
-            if (hit.hit())
+            const pointIndexHit wall = wallTree.findNearest(p, searchRadius2);
+            const pointIndexHit open =
+                openFaces.empty()
+              ? pointIndexHit()
+              : openTree.findNearest(p, searchRadius2);
+            const scalar dWall2 =
+                wall.hit() ? magSqr(wall.hitPoint() - p) : VGREAT;
+            const scalar dOpen2 =
+                open.hit() ? magSqr(open.hitPoint() - p) : VGREAT;
+            if (min(dWall2, dOpen2) < halfDiag2)
             {
-                const label facei = faces[hit.index()];
-                if (magSqr(hit.hitPoint() - p) < halfDiag2)
-                {
-                    state = sphDomainMask::CUT;
-                }
-                const polyPatch& pp =
-                    mesh.boundaryMesh()[patchOfFace[facei]];
-                if (!in && isA<wallPolyPatch>(pp))
-                {
-                    boundary.append(p);
-                }
+                state = sphDomainMask::CUT;
+            }
+            if (!in && wall.hit() && dWall2 < dOpen2*(1 - 1e-9))
+            {
+                boundary.append(p);
             }
         }
         mask.states[idx] = state;

@@ -1,0 +1,105 @@
+#!/bin/bash
+# Bad input stops sphFoam with a clear OpenFOAM-style error naming the
+# file, the keyword and what is allowed; an unstable run stops without
+# writing its state.
+. "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
+
+base="$(prepareCase "$tutorials/hydrostaticTank" badInputBase)" || exit 1
+props=constant/sphProperties
+
+# variant NAME: a fresh copy of the base case; prints its directory
+variant()
+{
+    local dest="$testRunDir/badInput_${1// /_}"
+    rm -rf "$dest"
+    cp -r "$base" "$dest"
+    echo "$dest"
+}
+
+# badEntry NAME ENTRY VALUE PATTERN...: sphProperties entry set to VALUE
+badEntry()
+{
+    local name="$1" entry="$2" value="$3" c
+    shift 3
+    c="$(variant "$name")"
+    setEntry "$c" "$props" "$entry" "$value"
+    expectFailure "bad input: $name" "$c" "$@"
+}
+
+c="$(variant noSphProperties)"
+rm "$c/$props"
+expectFailure "bad input: no constant/sphProperties" "$c" \
+    "Cannot find" "constant/sphProperties" "dx 0.005;"
+
+c="$(variant noDx)"
+foamDictionary -entry dx -remove "$c/$props" > /dev/null
+expectFailure "bad input: no dx" "$c" \
+    "Required entry 'dx'" "sphProperties"
+
+badEntry "negative dx" dx -0.01 "Entry 'dx' is -0.01" "0 < dx" \
+    "sphProperties"
+badEntry "zero dx" dx 0 "Entry 'dx' is 0" "0 < dx"
+badEntry "dx too coarse" dx 0.1 "particle(s) across" "Use dx <=" \
+    "sphProperties"
+badEntry "dx too fine for memory" dx 1e-6 "Entry 'dx' is 1e-06" \
+    "more than this machine can hold" "Use a larger dx"
+badEntry "unknown kernel" kernel gaussian "Unknown kernel type gaussian" \
+    "cubicSpline" "wendlandC2" "sphProperties"
+badEntry "unknown momentum form" momentum sideways "sideways" "symmetric" \
+    "asymmetric"
+badEntry "CFL out of range" CFL 1.5 "Entry 'CFL' is 1.5" "0 < CFL <= 1"
+badEntry "gamma out of range" gamma 0.5 "1 <= gamma <= 10"
+badEntry "alpha out of range" alpha 2 "0 <= alpha <= 1"
+badEntry "xsphEpsilon out of range" xsphEpsilon -0.1 "0 <= xsphEpsilon <= 1"
+badEntry "verletSteps out of range" verletSteps 0 "1 <= verletSteps"
+badEntry "shepardSteps out of range" shepardSteps -3 "0 <= shepardSteps"
+badEntry "boundaryLayers too few" boundaryLayers 1 "needs at least 3 layers"
+badEntry "maxLostFraction out of range" maxLostFraction 2 \
+    "0 <= maxLostFraction <= 1"
+badEntry "misspelt entry" CLF 0.3 "Unknown entry 'CLF'" "CFL"
+
+c="$(variant noAlpha)"
+rm "$c/0/alpha.water"
+expectFailure "bad input: no 0/alpha.water" "$c" \
+    "Cannot find" "0/alpha.water" "setFields"
+
+c="$(variant noWater)"
+foamDictionary -entry internalField -set "uniform 0" "$c/0/alpha.water" \
+    > /dev/null
+expectFailure "bad input: no water in alpha.water" "$c" \
+    "No water" "alpha.water" "setFields"
+
+c="$(variant noWall)"
+sed -i 's/type wall;/type patch;/' "$c/system/blockMeshDict"
+blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
+expectFailure "bad input: no wall patch" "$c" \
+    "No patch of type wall" "walls" "type wall"
+
+c="$(variant restartWithoutCloud)"
+mkdir -p "$c/0.5"
+setEntry "$c" system/controlDict startFrom latestTime
+expectFailure "bad input: latest time has no cloud" "$c" \
+    "No sphCloud in time 0.5" "startFrom startTime"
+
+# An unstable run: the density leaves the allowed band at the impact. It
+# stops with the time and particle, and writes nothing of that state.
+c="$(prepareCase "$tutorials/damBreak" badInput_unstable)" || exit 1
+setEntry "$c" "$props" dx 0.005
+setEntry "$c" "$props" densityRange "(0.98 1.02)"
+setEntry "$c" system/controlDict writeInterval 0.025
+setEntry "$c" system/controlDict endTime 0.3
+expectFailure "unstable run stops with a clear message" "$c" \
+    "The run became unstable at time" "fluid particle" "density" \
+    "This state is not written"
+last="$(foamListTimes -case "$c" -latestTime 2>/dev/null | tail -n 1)"
+failTime="$(sed -n 's/.*unstable at time \([0-9.e-]*\) .*/\1/p' \
+    "$c/log.sphFoam")"
+if [ -n "$last" ] && [ -n "$failTime" ] \
+   && awk -v a="$last" -v b="$failTime" 'BEGIN { exit !(a < b) }' \
+   && ! grep -rqil "nan" "$c/$last/lagrangian"
+then
+    pass "unstable run keeps the times written before it ($last < $failTime)"
+else
+    fail "unstable run keeps the times written before it" \
+        "latest time '$last', failure at '$failTime'"
+fi

@@ -1,0 +1,79 @@
+"""Checks of the seeding of the damBreak tutorial: prints PASS/FAIL lines.
+
+Geometry: tank [0, 0.584]^2 with the obstacle [0.2921, 0.316] x [0, 0.048]
+(a hole in the mesh), walls left, right and below, atmosphere on top.
+"""
+import argparse
+import re
+import foamfields as ff
+
+ap = argparse.ArgumentParser()
+ap.add_argument("case")
+ap.add_argument("--dx", type=float)
+ap.add_argument("--log")
+a = ap.parse_args()
+dx = a.dx
+L = 0.584
+obstacle = (0.2921, 0.316, 0.048)   # x0, x1, height
+
+
+def report(name, ok, why):
+    print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
+
+
+log = open(a.log).read()
+m = re.search(r"fluid particles (\d+), mass (\S+), rho0 x water volume "
+              r"(\S+), mass error (\S+) %", log)
+report("sphSeed prints counts, water volume and mass error", m is not None,
+       "no seeding summary in the log")
+if m:
+    mass, water = float(m.group(2)), float(m.group(3))
+    report("seeded mass within 1%% of rho0 x water volume (%s %%)"
+           % m.group(4), abs(mass / water - 1) < 0.01,
+           "mass %g, rho0 V %g" % (mass, water))
+
+fluid = ff.cloud(a.case, "0")["position"]
+report("cloud has the logged number of fluid particles",
+       m is not None and len(fluid) == int(m.group(1)),
+       "%d in the cloud" % len(fluid))
+
+
+def in_obstacle(x, y):
+    return obstacle[0] < x < obstacle[1] and y < obstacle[2]
+
+
+# setFields wets the cells whose centres are in the box (0.1461 x 0.292):
+# the column's edge cells reach x = 0.1524 and y = 0.2905
+wet = [r for r in fluid if not (0 < r[0] < 0.1524 and 0 < r[1] < 0.2905)]
+report("fluid particles only in the water column", not wet,
+       "%d outside, e.g. %s" % (len(wet), wet[:3]))
+
+lines = open(a.case + "/VTK/sphBoundary.vtk").read().split("\n")
+n = int(lines[4].split()[1])
+boundary = [tuple(map(float, l.split())) for l in lines[5:5 + n]]
+inside = [b for b in boundary
+          if 0 < b[0] < L and 0 < b[1] < L and not in_obstacle(b[0], b[1])]
+report("no boundary particle inside the fluid domain", not inside,
+       "%d inside, e.g. %s" % (len(inside), inside[:3]))
+
+depth = 3 * dx
+above = [b for b in boundary if b[1] > L]
+report("no boundary particle above the open atmosphere patch", not above,
+       "%d above y = %g" % (len(above), L))
+corner = [b for b in boundary if b[0] < -depth + dx and b[1] < -depth + dx]
+report("corners filled (a particle in the outer corner layer)",
+       len(corner) > 0, "no particle near (%g, %g)" % (-depth, -depth))
+# Every lattice point of the obstacle within 3 layers of its faces
+hole = set((round(b[0] / dx - 0.5), round(b[1] / dx - 0.5))
+           for b in boundary if in_obstacle(b[0], b[1]))
+expected = set()
+for i in range(int(obstacle[1] / dx) + 2):
+    for j in range(int(obstacle[2] / dx) + 2):
+        x, y = (i + 0.5) * dx, (j + 0.5) * dx
+        if in_obstacle(x, y) and min(x - obstacle[0], obstacle[1] - x,
+                                     obstacle[2] - y) < depth:
+            expected.add((i, j))
+report("obstacle (a hole in the mesh) lined with %d boundary particles"
+       % len(hole), expected <= hole,
+       "%d of %d expected lattice points missing"
+       % (len(expected - hole), len(expected)))
