@@ -600,6 +600,7 @@ void Foam::sphSolver::reportPerformance() const
     const label nF = s.fluid.size();
     const label nB = s.boundary.size();
     const double particleSteps = double(nF)*stepsThisRun_;
+    const double allParticleSteps = double(nF + nB)*stepsThisRun_;
 
     // Memory held per particle: particle arrays, rates, cell lists, mask
     const double bytes =
@@ -614,7 +615,7 @@ void Foam::sphSolver::reportPerformance() const
     nThreads = omp_get_max_threads();
     #endif
 
-    Info<< "Performance:" << nl
+    Info<< "Performance (fluid particle-steps unless said):" << nl
         << "    threads                 " << nThreads << nl
         << "    fluid particles         " << nF << nl
         << "    boundary particles      " << nB << nl
@@ -627,6 +628,9 @@ void Foam::sphSolver::reportPerformance() const
         << (loopSeconds_ > 0 ? particleSteps/loopSeconds_ : 0) << nl
         << "    particle-steps/CPU-s    "
         << (loopCpuSeconds_ > 0 ? particleSteps/loopCpuSeconds_ : 0) << nl
+        << "    all particle-steps/CPU-s "
+        << (loopCpuSeconds_ > 0 ? allParticleSteps/loopCpuSeconds_ : 0)
+        << "  (fluid + boundary, as DualSPHysics counts)" << nl
         << "    bytes per particle      " << bytes/max(nF + nB, 1) << nl
         << "    peak memory per particle "
         << peakMemory()/max(nF + nB, 1) << " bytes" << nl << endl;
