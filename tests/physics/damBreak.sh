@@ -16,3 +16,24 @@ fi
 pass "damBreak runs"
 
 /usr/bin/python3 "$testLib/checkDamBreak.py" "$case"
+
+# OpenFOAM's own tools read the cloud: foamToVTK converts it with its fields
+if foamToVTK -case "$case" -latestTime > "$case/log.foamToVTK" 2>&1
+then
+    vtp="$(find "$case/VTK/lagrangian/sphCloud" -name 'sphCloud_*.vtp' \
+        2>/dev/null | head -n 1)"
+    n="$(grep -o "NumberOfPoints='[0-9]*'" "$vtp" 2>/dev/null \
+        | head -n 1 | tr -dc '0-9')"
+    expected="$(sed -n 's/^    fluid particles \([0-9]*\),.*/\1/p' \
+        "$case/log.sphFoam")"
+    if [ -n "$n" ] && [ "$n" = "$expected" ] \
+       && grep -q "Name='U'" "$vtp" && grep -q "Name='p'" "$vtp" \
+       && grep -q "Name='rho'" "$vtp"
+    then
+        pass "foamToVTK reads sphCloud: $n particles with U, p, rho"
+    else
+        fail "foamToVTK reads sphCloud" "points '$n', expected '$expected'"
+    fi
+else
+    fail "foamToVTK reads sphCloud" "$(tail -n 3 "$case/log.foamToVTK")"
+fi

@@ -67,3 +67,21 @@ else
 fi
 sameResults "restart equals an uninterrupted run bit for bit" \
     "$two" "$restarted" $endTime
+
+# The same in binary writeFormat
+binaryRun="$(makeCase binaryRun $endTime)" || exit 1
+binaryRestart="$(makeCase binaryRestart $halfTime)" || exit 1
+setEntry "$binaryRun" system/controlDict writeFormat binary
+setEntry "$binaryRestart" system/controlDict writeFormat binary
+runSolver "$binaryRun" || fail "binary run" "failed"
+runSolver "$binaryRestart" || fail "binary first half" "failed"
+setEntry "$binaryRestart" system/controlDict startFrom latestTime
+setEntry "$binaryRestart" system/controlDict endTime $endTime
+runSolver "$binaryRestart" || fail "binary second half" "failed"
+if grep -q "format *binary" "$binaryRun/$endTime/lagrangian/sphCloud/U"
+then
+    sameResults "binary restart equals an uninterrupted run bit for bit" \
+        "$binaryRun" "$binaryRestart" $endTime
+else
+    fail "binary restart equals an uninterrupted run" "cloud not binary"
+fi

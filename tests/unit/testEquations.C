@@ -150,3 +150,35 @@ TEST_CASE("settings out of range are errors naming the entry and the range", "[s
     }
     FatalIOError.dontThrowExceptions();
 }
+
+
+TEST_CASE("advance reports the first particle that is not finite or out of the density band", "[time]")
+{
+    const dictionary dict(sphTest::settings("dx 0.01;"));
+    const sphParameters params(dict);
+    auto block = [&]()
+    {
+        return autoPtr<sphSystem>
+        (
+            new sphSystem
+            (
+                params, 2, vector(0, -9.81, 0), 20,
+                sphTest::latticeBox(2, 6, 0.01),
+                sphTest::lattice(2, 6, 0.01, 1000), sphParticles()
+            )
+        );
+    };
+    sphRates rates;
+    block()->computeRates(rates);
+
+    sphRates nan(rates);
+    nan.dudt[7].x() = std::numeric_limits<scalar>::quiet_NaN();
+    nan.dudt[9].y() = std::numeric_limits<scalar>::infinity();
+    CHECK(block()->advance(nan, 1e-4, true) == 7);
+
+    sphRates dense(rates);
+    dense.drhodtFluid[4] = 1e9;
+    CHECK(block()->advance(dense, 1e-4, true) == 4);
+
+    CHECK(block()->advance(rates, 1e-4, true) == -1);
+}

@@ -435,14 +435,12 @@ void Foam::sphSolver::removeLostParticles()
         return;
     }
 
-    for (const label i : lost)
-    {
-        Info<< "Particle " << s.fluid.id[i] << " left the mesh at "
-            << s.fluid.r[i] << " (time " << runTime_.timeName()
-            << "): removed" << endl;
-    }
-    s.removeFluid(lost);
     nLost_ += lost.size();
+    Info<< "Lost " << lost.size() << " fluid particle(s) that left the mesh"
+        << " at time " << runTime_.timeName() << " (" << nLost_
+        << " in all), e.g. particle " << s.fluid.id[lost[0]] << " at "
+        << s.fluid.r[lost[0]] << endl;
+    s.removeFluid(lost);
 
     if (nLost_ > params_.maxLostFraction*nFluidInitial_)
     {
