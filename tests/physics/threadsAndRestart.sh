@@ -52,12 +52,21 @@ grep -q "threads *2" "$two/log.sphFoam" \
     || fail "2-thread run uses 2 threads" "$(grep threads "$two/log.sphFoam")"
 sameResults "1 and 2 threads give identical files" "$one" "$two" $endTime
 
-# Restart: stop half-way, then continue from the latest time
-restarted="$(makeCase restart $halfTime)" || exit 1
-runSolver "$restarted" || fail "first half" "failed"
-setEntry "$restarted" system/controlDict startFrom latestTime
-setEntry "$restarted" system/controlDict endTime $endTime
-runSolver "$restarted" || fail "second half" "failed"
+# restartRun NAME FORMAT: a run stopped half-way, then continued from its
+# latest time; prints the case directory
+restartRun()
+{
+    local case
+    case="$(makeCase "$1" $halfTime)" || return 1
+    setEntry "$case" system/controlDict writeFormat "$2"
+    runSolver "$case" || fail "$1: first half" "failed" 1>&2
+    setEntry "$case" system/controlDict startFrom latestTime
+    setEntry "$case" system/controlDict endTime $endTime
+    runSolver "$case" || fail "$1: second half" "failed" 1>&2
+    echo "$case"
+}
+
+restarted="$(restartRun restart ascii)" || exit 1
 if grep -q "Restart from sphCloud at time $halfTime" "$restarted/log.sphFoam"
 then
     pass "restart reads the cloud of the latest time"
@@ -70,14 +79,9 @@ sameResults "restart equals an uninterrupted run bit for bit" \
 
 # The same in binary writeFormat
 binaryRun="$(makeCase binaryRun $endTime)" || exit 1
-binaryRestart="$(makeCase binaryRestart $halfTime)" || exit 1
 setEntry "$binaryRun" system/controlDict writeFormat binary
-setEntry "$binaryRestart" system/controlDict writeFormat binary
 runSolver "$binaryRun" || fail "binary run" "failed"
-runSolver "$binaryRestart" || fail "binary first half" "failed"
-setEntry "$binaryRestart" system/controlDict startFrom latestTime
-setEntry "$binaryRestart" system/controlDict endTime $endTime
-runSolver "$binaryRestart" || fail "binary second half" "failed"
+binaryRestart="$(restartRun binaryRestart binary)" || exit 1
 if grep -q "format *binary" "$binaryRun/$endTime/lagrangian/sphCloud/U"
 then
     sameResults "binary restart equals an uninterrupted run bit for bit" \

@@ -26,10 +26,11 @@ public:
 };
 
 
-Foam::IOobject cloudFieldIO
+//- IOobject of a state file at the current time, in folder local
+Foam::IOobject stateIO
 (
     const Foam::fvMesh& mesh,
-    const Foam::word& cloudName,
+    const Foam::fileName& local,
     const Foam::word& name,
     const Foam::IOobject::readOption r = Foam::IOobject::MUST_READ
 )
@@ -38,8 +39,8 @@ Foam::IOobject cloudFieldIO
     (
         name,
         mesh.time().timeName(),
-        Foam::cloud::prefix/cloudName,
-        mesh,
+        local,
+        mesh.time(),
         r,
         Foam::IOobject::NO_WRITE,
         false
@@ -47,23 +48,20 @@ Foam::IOobject cloudFieldIO
 }
 
 
-Foam::IOobject boundaryFieldIO
+Foam::IOobject cloudFieldIO
 (
     const Foam::fvMesh& mesh,
-    const Foam::word& name,
-    const Foam::IOobject::readOption r = Foam::IOobject::MUST_READ
+    const Foam::word& cloudName,
+    const Foam::word& name
 )
 {
-    return Foam::IOobject
-    (
-        name,
-        mesh.time().timeName(),
-        "uniform/sphBoundary",
-        mesh.time(),
-        r,
-        Foam::IOobject::NO_WRITE,
-        false
-    );
+    return stateIO(mesh, Foam::cloud::prefix/cloudName, name);
+}
+
+
+Foam::IOobject boundaryFieldIO(const Foam::fvMesh& mesh, const Foam::word& name)
+{
+    return stateIO(mesh, "uniform/sphBoundary", name);
 }
 
 
@@ -184,12 +182,8 @@ void Foam::sphStateIO::writeBoundary
 )
 {
     const fullPrecision precision;
-    writeField(boundaryFieldIO(mesh, "rho", IOobject::NO_READ), boundary.rho);
-    writeField
-    (
-        boundaryFieldIO(mesh, "rhoPrev", IOobject::NO_READ),
-        boundary.rhoPrev
-    );
+    writeField(boundaryFieldIO(mesh, "rho"), boundary.rho);
+    writeField(boundaryFieldIO(mesh, "rhoPrev"), boundary.rhoPrev);
 }
 
 
@@ -206,16 +200,7 @@ void Foam::sphStateIO::writeState(const fvMesh& mesh, const dictionary& state)
     const fullPrecision precision;
     IOdictionary dict
     (
-        IOobject
-        (
-            "sphState",
-            mesh.time().timeName(),
-            "uniform",
-            mesh.time(),
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        stateIO(mesh, "uniform", "sphState", IOobject::NO_READ),
         state
     );
     dict.regIOobject::write();
@@ -224,19 +209,7 @@ void Foam::sphStateIO::writeState(const fvMesh& mesh, const dictionary& state)
 
 Foam::dictionary Foam::sphStateIO::readState(const fvMesh& mesh)
 {
-    IOdictionary dict
-    (
-        IOobject
-        (
-            "sphState",
-            mesh.time().timeName(),
-            "uniform",
-            mesh.time(),
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    IOdictionary dict(stateIO(mesh, "uniform", "sphState"));
     return dictionary(dict);
 }
 

@@ -36,3 +36,20 @@ Foam::autoPtr<Foam::sphKernel> Foam::sphKernel::New
 
     return autoPtr<sphKernel>(cstrIter()(nDims, h));
 }
+
+
+Foam::scalar Foam::sphKernel::normalisation
+(
+    const label nDims,
+    const scalar h,
+    const scalar c2D,
+    const scalar c3D
+)
+{
+    if (nDims == 2) return c2D/(h*h);
+    if (nDims == 3) return c3D/(h*h*h);
+    FatalErrorInFunction
+        << "SPH kernels are defined for 2 or 3 dimensions, not " << nDims
+        << exit(FatalError);
+    return 0;
+}

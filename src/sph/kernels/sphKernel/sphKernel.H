@@ -43,6 +43,17 @@ protected:
         //- Smoothing length
         const scalar h_;
 
+    // Protected Member Functions
+
+        //- Normalisation a_D: c2D/h^2 in 2D, c3D/h^3 in 3D
+        static scalar normalisation
+        (
+            const label nDims,
+            const scalar h,
+            const scalar c2D,
+            const scalar c3D
+        );
+
 public:
 
     //- Runtime type information
