@@ -154,6 +154,8 @@ Foam::sphSolver::sphSolver
         )
     );
 
+    registration_.reset(new sphSystemObject(mesh_, system_()));
+
     params_.report(Info);
 
     Info<< "Particles: " << system_->fluid.size() << " fluid, "
@@ -519,13 +521,12 @@ void Foam::sphSolver::run(const label maxSteps)
 
     while (runTime_.run() && (maxSteps < 0 || stepsThisRun_ < maxSteps))
     {
-        s.sortFluid();
         if (params_.shepardSteps > 0 && step_ > 0
          && step_ % params_.shepardSteps == 0)
         {
             s.shepardFilter();
+            s.updatePressure();
         }
-        s.updatePressure();
         s.computeRates(rates_);
 
         scalar target = 0;
@@ -568,9 +569,12 @@ void Foam::sphSolver::run(const label maxSteps)
 
         removeLostParticles();
 
+        // Sorted and with its pressures: the state function objects and
+        // writes see, and the next step starts from
+        s.prepare();
+
         if (runTime_.writeTime())
         {
-            s.updatePressure();
             write();
         }
         runTime_.write();

@@ -28,6 +28,7 @@ SourceFiles
 #include "sphSystem.H"
 #include "sphSeeding.H"
 #include "clockTime.H"
+#include "sphSystemObject.H"
 
 namespace Foam
 {
@@ -44,6 +45,7 @@ class sphSolver
         label nLayers_;
         autoPtr<sphSeeding> seeding_;
         autoPtr<sphSystem> system_;
+        autoPtr<sphSystemObject> registration_;
         meshSearch search_;
         sphRates rates_;
 
@@ -96,6 +98,9 @@ public:
     // Member Functions
 
         const sphSystem& system() const { return system_(); }
+
+        //- The lattice voxels inside the mesh
+        const sphDomainMask& domainMask() const { return seeding_->mask; }
 
         //- Run to endTime (or maxSteps steps, if >= 0)
         void run(const label maxSteps = -1);

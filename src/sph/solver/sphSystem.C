@@ -1,4 +1,10 @@
 #include "sphSystem.H"
+#include "sphSystemObject.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sphSystemObject, 0);
+}
 
 Foam::sphSystem::sphSystem
 (

@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::sphSystemObject
+
+Description
+    Registers the running sphSystem in the mesh's object registry, so that
+    function objects (sphProbes, sphInterfaceHeight, ...) find the particles
+    as they find fields: mesh.findObject<sphSystemObject>(typeName).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphSystemObject_H
+#define sphSystemObject_H
+
+#include "regIOobject.H"
+#include "objectRegistry.H"
+#include "Time.H"
+#include "sphSystem.H"
+
+namespace Foam
+{
+
+class sphSystemObject
+:
+    public regIOobject
+{
+    const sphSystem& system_;
+
+public:
+
+    TypeName("sphSystemObject");
+
+    sphSystemObject(const objectRegistry& obr, const sphSystem& system)
+    :
+        regIOobject
+        (
+            IOobject
+            (
+                typeName,
+                obr.time().timeName(),
+                obr,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                true
+            )
+        ),
+        system_(system)
+    {}
+
+    const sphSystem& system() const { return system_; }
+
+    virtual bool writeData(Ostream&) const { return true; }
+};
+
+} // End namespace Foam
+
+#endif
