@@ -1,0 +1,115 @@
+#include "sphProbes.H"
+#include "addToRunTimeSelectionTable.H"
+#include "IOmanip.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(sphProbes, 0);
+    addToRunTimeSelectionTable(functionObject, sphProbes, dictionary);
+}
+}
+
+namespace
+{
+const Foam::wordList validFields({"p", "U", "rho"});
+}
+
+
+Foam::functionObjects::sphProbes::sphProbes
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    warned_(false)
+{
+    read(dict);
+}
+
+
+bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    dict.readEntry("probeLocations", locations_);
+    dict.readEntry("fields", fields_);
+    for (const word& f : fields_)
+    {
+        if (!validFields.found(f))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown field '" << f << "' for " << type() << ' '
+                << name() << ". Valid fields are " << validFields
+                << exit(FatalIOError);
+        }
+    }
+    files_.clear();
+    return true;
+}
+
+
+void Foam::functionObjects::sphProbes::openFiles()
+{
+    const fileName dir
+    (
+        time_.globalPath()/functionObject::outputPrefix/name()
+       /time_.timeName(time_.startTime().value())
+    );
+    mkDir(dir);
+    const unsigned w = IOstream::defaultPrecision() + 7;
+    for (const word& f : fields_)
+    {
+        OFstream* os = new OFstream(dir/f);
+        forAll(locations_, i)
+        {
+            *os << "# Probe " << i << ' ' << locations_[i] << nl;
+        }
+        *os << '#' << setw(IOstream::defaultPrecision() + 6) << "Probe";
+        forAll(locations_, i)
+        {
+            *os << ' ' << setw(w) << i;
+        }
+        *os << nl << '#' << setw(IOstream::defaultPrecision() + 6) << "Time"
+            << endl;
+        files_.insert(f, autoPtr<OFstream>(os));
+    }
+}
+
+
+bool Foam::functionObjects::sphProbes::write()
+{
+    const sphSystem* s = sphSampling::find(mesh_, *this, warned_);
+    if (!s)
+    {
+        return true;
+    }
+    if (files_.empty())
+    {
+        openFiles();
+    }
+
+    List<sphSampling::sample> values(locations_.size());
+    forAll(locations_, i)
+    {
+        values[i] = sphSampling::interpolate(*s, locations_[i]);
+    }
+
+    const unsigned w = IOstream::defaultPrecision() + 7;
+    for (const word& f : fields_)
+    {
+        OFstream& os = *files_[f];
+        os  << setw(w) << time_.timeOutputValue();
+        for (const sphSampling::sample& v : values)
+        {
+            os  << ' ' << setw(w);
+            if (f == "p") os << v.p;
+            else if (f == "U") os << v.U;
+            else os << v.rho;
+        }
+        os  << endl;
+    }
+    return true;
+}

@@ -1,0 +1,58 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::sphSampling
+
+Description
+    What the SPH function objects need of a sphFoam run: the particles, found
+    in the mesh registry (none in a run of another solver, such as interFoam
+    on the same controlDict: the function object then says so once and does
+    nothing), and the values at a point.
+
+    interpolate() gives the values at a point from the fluid particles with
+    kernel-normalised (Shepard) sums, so that a point on a wall takes its
+    value from the fluid side; where less than half of the support in the
+    fluid domain is wet, the values fade to zero instead (no spikes from a
+    lone droplet). It also gives the water fraction: the fluid's share of
+    the kernel support that lies in the fluid domain,
+    min(1, sum_f V W/(1 - sum_b V W)), f the fluid and b the boundary
+    particles.
+
+SourceFiles
+    sphSampling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphSampling_H
+#define sphSampling_H
+
+#include "sphSystem.H"
+#include "functionObject.H"
+#include "fvMesh.H"
+
+namespace Foam
+{
+namespace sphSampling
+{
+    //- Values of the particles at a point
+    struct sample
+    {
+        scalar waterFraction;
+        scalar p;
+        vector U;
+        scalar rho;
+    };
+
+    //- The particles of the run, or nullptr (said once, through warned)
+    const sphSystem* find
+    (
+        const objectRegistry& obr,
+        const functionObject& fo,
+        bool& warned
+    );
+
+    //- Values at point x
+    sample interpolate(const sphSystem& s, const point& x);
+}
+}
+
+#endif

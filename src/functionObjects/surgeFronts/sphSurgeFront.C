@@ -1,0 +1,55 @@
+#include "sphSurgeFront.H"
+#include "sphSampling.H"
+#include "addToRunTimeSelectionTable.H"
+#include <algorithm>
+#include <vector>
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(sphSurgeFront, 0);
+    addToRunTimeSelectionTable(functionObject, sphSurgeFront, dictionary);
+}
+}
+
+
+Foam::functionObjects::sphSurgeFront::sphSurgeFront
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    surgeFrontBase(name, runTime, dict),
+    warned_(false)
+{}
+
+
+bool Foam::functionObjects::sphSurgeFront::front(scalar& position)
+{
+    const sphSystem* s = sphSampling::find(mesh_, *this, warned_);
+    if (!s)
+    {
+        return false;
+    }
+    // Furthest first, down to the first particle that is not a droplet
+    const pointField& r = s->fluid.r;
+    std::vector<std::pair<scalar, label>> order(r.size());
+    forAll(r, i)
+    {
+        order[i] = {-(r[i] & direction_), i};
+    }
+    std::sort(order.begin(), order.end());
+
+    position = -GREAT;
+    for (const auto& candidate : order)
+    {
+        if (sphSampling::interpolate(*s, r[candidate.second]).waterFraction >= 0.45)
+        {
+            position = -candidate.first + 0.5*s->params.dx;
+            break;
+        }
+    }
+    return true;
+}

@@ -1,0 +1,48 @@
+#include "interfaceHeight.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(interfaceHeight, 0);
+    addToRunTimeSelectionTable(functionObject, interfaceHeight, dictionary);
+}
+}
+
+
+Foam::functionObjects::interfaceHeight::interfaceHeight
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    waterGauge(name, runTime, dict),
+    alphaName_(dict.getOrDefault<word>("alpha", "alpha.water")),
+    alpha_(nullptr),
+    warned_(false)
+{}
+
+
+bool Foam::functionObjects::interfaceHeight::ready()
+{
+    alpha_ = mesh_.findObject<volScalarField>(alphaName_);
+    if (!alpha_ && !warned_)
+    {
+        Info<< type() << ' ' << name() << ": no field " << alphaName_
+            << " in this run; inactive" << endl;
+        warned_ = true;
+    }
+    return alpha_ != nullptr;
+}
+
+
+Foam::scalar Foam::functionObjects::interfaceHeight::waterFraction
+(
+    const point& x
+) const
+{
+    const label celli = search_.findCell(x);
+    return celli < 0 ? 0 : (*alpha_)[celli];
+}

@@ -1,0 +1,40 @@
+#include "sphInterfaceHeight.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(sphInterfaceHeight, 0);
+    addToRunTimeSelectionTable(functionObject, sphInterfaceHeight, dictionary);
+}
+}
+
+
+Foam::functionObjects::sphInterfaceHeight::sphInterfaceHeight
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    waterGauge(name, runTime, dict),
+    system_(nullptr),
+    warned_(false)
+{}
+
+
+bool Foam::functionObjects::sphInterfaceHeight::ready()
+{
+    system_ = sphSampling::find(mesh_, *this, warned_);
+    return system_ != nullptr;
+}
+
+
+Foam::scalar Foam::functionObjects::sphInterfaceHeight::waterFraction
+(
+    const point& x
+) const
+{
+    return sphSampling::interpolate(*system_, x).waterFraction;
+}

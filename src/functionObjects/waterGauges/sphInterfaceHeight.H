@@ -1,0 +1,53 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::functionObjects::sphInterfaceHeight
+
+Description
+    Water level gauge on the SPH particles of a sphFoam run (the water
+    fraction of sphSampling), writing the files of interfaceHeight: see
+    waterGauge.
+
+SourceFiles
+    sphInterfaceHeight.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_sphInterfaceHeight_H
+#define functionObjects_sphInterfaceHeight_H
+
+#include "waterGauge.H"
+#include "sphSampling.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class sphInterfaceHeight
+:
+    public waterGauge
+{
+    const sphSystem* system_;
+    bool warned_;
+
+protected:
+
+    virtual bool ready();
+    virtual scalar waterFraction(const point& x) const;
+
+public:
+
+    TypeName("sphInterfaceHeight");
+
+    sphInterfaceHeight
+    (
+        const word& name,
+        const Time& runTime,
+        const dictionary& dict
+    );
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif

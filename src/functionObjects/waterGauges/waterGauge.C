@@ -1,0 +1,159 @@
+#include "waterGauge.H"
+#include "uniformDimensionedFields.H"
+#include "IOmanip.H"
+
+Foam::functionObjects::waterGauge::waterGauge
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    nPoints_(1000),
+    up_(0, 1, 0),
+    search_(mesh_, polyMesh::FACE_PLANES)
+{
+    read(dict);
+}
+
+
+bool Foam::functionObjects::waterGauge::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    dict.readEntry("locations", locations_);
+    nPoints_ = dict.getOrDefault<label>("nPoints", 1000);
+    if (nPoints_ < 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'nPoints' is " << nPoints_ << ": allowed is nPoints"
+            << " >= 10" << exit(FatalIOError);
+    }
+
+    const uniformDimensionedVectorField g
+    (
+        IOobject
+        (
+            "g",
+            time_.constant(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (mag(g.value()) <= 0)
+    {
+        FatalErrorInFunction
+            << type() << ' ' << name() << " measures along gravity, but g in "
+            << g.objectPath() << " is zero" << exit(FatalError);
+    }
+    up_ = -g.value()/mag(g.value());
+
+    makeLines();
+    heightFile_.clear();
+    positionFile_.clear();
+    return true;
+}
+
+
+void Foam::functionObjects::waterGauge::makeLines()
+{
+    const boundBox& bb = mesh_.bounds();
+    const scalar big = 2*bb.mag();
+    const scalar tiny = 1e-9*bb.mag();
+    lower_.setSize(locations_.size());
+    upper_.setSize(locations_.size());
+
+    forAll(locations_, i)
+    {
+        // 2D: on the middle plane, off the empty faces
+        point L = locations_[i];
+        const Vector<label>& solD = mesh_.solutionD();
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (solD[d] == -1) L[d] = 0.5*(bb.min()[d] + bb.max()[d]);
+        }
+
+        const pointIndexHit below = search_.intersection(L + tiny*up_, L - big*up_);
+        if (!below.hit())
+        {
+            FatalErrorInFunction
+                << type() << ' ' << name() << ": location " << locations_[i]
+                << " has no boundary below it along gravity"
+                << exit(FatalError);
+        }
+        lower_[i] = below.hitPoint();
+        const pointIndexHit above =
+            search_.intersection(lower_[i] + tiny*up_, lower_[i] + big*up_);
+        upper_[i] = above.hit() ? above.hitPoint() : lower_[i];
+    }
+}
+
+
+void Foam::functionObjects::waterGauge::openFiles()
+{
+    const fileName dir
+    (
+        time_.globalPath()/functionObject::outputPrefix/name()
+       /time_.timeName(time_.startTime().value())
+    );
+    mkDir(dir);
+    heightFile_.reset(new OFstream(dir/"height.dat"));
+    positionFile_.reset(new OFstream(dir/"position.dat"));
+
+    for (OFstream* os : {heightFile_.get(), positionFile_.get()})
+    {
+        *os << "# Interface height (" << type() << ")" << nl;
+        forAll(locations_, i)
+        {
+            *os << "# Location " << i << ' ' << locations_[i] << nl;
+        }
+    }
+    *heightFile_ << "# Time";
+    *positionFile_ << "# Time";
+    forAll(locations_, i)
+    {
+        *heightFile_ << tab << "hB" << i << tab << "hL" << i;
+        *positionFile_ << tab << "position" << i;
+    }
+    *heightFile_ << endl;
+    *positionFile_ << endl;
+}
+
+
+bool Foam::functionObjects::waterGauge::write()
+{
+    if (!ready())
+    {
+        return true;
+    }
+    if (!heightFile_)
+    {
+        openFiles();
+    }
+
+    OFstream& height = *heightFile_;
+    OFstream& position = *positionFile_;
+    height << time_.timeOutputValue();
+    position << time_.timeOutputValue();
+
+    forAll(locations_, i)
+    {
+        const vector line = upper_[i] - lower_[i];
+        const scalar length = mag(line);
+        scalar hB = 0;
+        for (label k = 0; k < nPoints_; ++k)
+        {
+            hB += waterFraction(lower_[i] + ((k + 0.5)/nPoints_)*line);
+        }
+        hB *= length/nPoints_;
+        const scalar hL = hB - ((locations_[i] - lower_[i]) & up_);
+
+        height << tab << hB << tab << hL;
+        position << tab << (lower_[i] + hB*up_);
+    }
+    height << endl;
+    position << endl;
+    return true;
+}
