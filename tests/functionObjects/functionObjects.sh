@@ -6,6 +6,25 @@
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
 
 case="$(prepareCase "$tutorials/hydrostaticTank" functionObjects)" || exit 1
+# Three wall patches, for the force on each
+/usr/bin/python3 - "$case" <<'PYEOF'
+import glob, sys
+case = sys.argv[1]
+path = case + "/system/blockMeshDict"
+text = open(path).read()
+walls = text[text.index("    walls\n"):text.index("    atmosphere\n")]
+split = "".join(
+    "    %s\n    {\n        type wall;\n        faces (%s);\n    }\n"
+    % (name, face) for name, face in (("leftWall", "(0 4 7 3)"),
+                                      ("rightWall", "(1 2 6 5)"),
+                                      ("lowerWall", "(0 1 5 4)")))
+open(path, "w").write(text.replace(walls, split))
+for field in glob.glob(case + "/0/*"):
+    text = open(field).read()
+    open(field, "w").write(text.replace("    walls\n", '    ".*Wall"\n'))
+PYEOF
+blockMesh -case "$case" > "$case/log.blockMesh" 2>&1
+setFields -case "$case" > "$case/log.setFields" 2>&1
 setEntry "$case" system/controlDict endTime 1
 setEntry "$case" system/controlDict writeInterval 0.5
 cat >> "$case/system/controlDict" <<'DICT'
@@ -57,6 +76,23 @@ functions
     {
         type            sphToMesh;
         writeControl    writeTime;
+    }
+    forceLeft
+    {
+        type            sphWallForce;
+        patches         (leftWall);
+        writeControl    timeStep;
+        writeInterval   50;
+    }
+    forceRight
+    {
+        $forceLeft;
+        patches         (rightWall);
+    }
+    forceBottom
+    {
+        $forceLeft;
+        patches         (lowerWall);
     }
 }
 DICT

@@ -69,3 +69,16 @@ report("sphToMesh: integral of alpha.sph within 2%% of the water volume"
        " (%+.2f%%)" % (100 * (vols[-1] / exact - 1)),
        vols and abs(vols[-1] / exact - 1) < 0.02,
        "volumes %s, water %g" % (vols, exact))
+
+# sphWallForce: hydrostatic forces on the mesh's thickness
+w = a.rho * a.g * a.thickness
+for name, comp, exact in (("forceLeft", 1, -0.5 * w * H * H),
+                          ("forceRight", 1, 0.5 * w * H * H),
+                          ("forceBottom", 2, -w * H * a.width)):
+    cols = pp.columns(pp.output(a.sph, name, "force.dat"))
+    late = [i for i, t in enumerate(cols[0]) if t >= 0.5]
+    mean = sum(cols[comp][i] for i in late) / len(late)
+    err = mean / exact - 1
+    report("sphWallForce %s: %.4g N within 3%% of the hydrostatic %.4g N"
+           " (%+.2f%%)" % (name, mean, exact, 100 * err), abs(err) < 0.03,
+           "force %g, expected %g" % (mean, exact))

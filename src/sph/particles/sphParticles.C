@@ -26,6 +26,7 @@ void Foam::sphParticles::setSize(const label n)
     rhoPrev.setSize(n);
     m.setSize(n);
     id.setSize(n);
+    patch.setSize(n, -1);
     p.setSize(n);
     pOverRho2.setSize(n);
     c.setSize(n);
@@ -42,6 +43,7 @@ void Foam::sphParticles::reorder(const labelUList& newToOld)
     reorderField(rhoPrev, newToOld);
     reorderField(m, newToOld);
     reorderField(id, newToOld);
+    reorderField(patch, newToOld);
     // Derived arrays are recomputed before use; keep the sizes right
     p.setSize(newToOld.size());
     pOverRho2.setSize(newToOld.size());

@@ -38,6 +38,9 @@ public:
         scalarField m;
         labelList id;
 
+        //- Boundary particles: the wall patch they stand behind
+        labelList patch;
+
     // Derived each step
         scalarField p;
         scalarField pOverRho2;
@@ -61,7 +64,7 @@ public:
         //- Bytes held per particle by the arrays above
         static constexpr label bytesPerParticle()
         {
-            return 3*sizeof(vector) + 7*sizeof(scalar) + 2*sizeof(label);
+            return 3*sizeof(vector) + 7*sizeof(scalar) + 3*sizeof(label);
         }
 };
 

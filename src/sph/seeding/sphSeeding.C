@@ -199,6 +199,7 @@ Foam::sphSeeding::sphSeeding
     // than to any open face, and a face within half a voxel diagonal
     // cuts the voxel
     DynamicList<label> wallFaces;
+    DynamicList<label> wallFacePatch;
     DynamicList<label> openFaces;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
@@ -206,11 +207,12 @@ Foam::sphSeeding::sphSeeding
         {
             continue;
         }
-        DynamicList<label>& faces =
-            isA<wallPolyPatch>(pp) ? wallFaces : openFaces;
+        const bool wall = isA<wallPolyPatch>(pp);
+        DynamicList<label>& faces = wall ? wallFaces : openFaces;
         forAll(pp, i)
         {
             faces.append(pp.start() + i);
+            if (wall) wallFacePatch.append(pp.index());
         }
     }
     treeBoundBox overall(mesh.points());
@@ -232,6 +234,7 @@ Foam::sphSeeding::sphSeeding
     const scalar searchRadius2 = sqr((nLayers + 1)*dx)*nDims;
 
     DynamicList<point> boundary;
+    DynamicList<label> boundaryPatch;
     DynamicList<point> fluid;
     labelVector fluidMin(labelMax, labelMax, labelMax);
     labelVector fluidMax(-1, -1, -1);
@@ -264,6 +267,7 @@ Foam::sphSeeding::sphSeeding
             if (!in && wall.hit() && dWall2 < dOpen2*(1 - 1e-9))
             {
                 boundary.append(p);
+                boundaryPatch.append(wallFacePatch[wall.index()]);
             }
         }
         mask.states[idx] = state;
@@ -278,6 +282,7 @@ Foam::sphSeeding::sphSeeding
     }
 
     boundaryPoints.transfer(boundary);
+    boundaryPatches.transfer(boundaryPatch);
     fluidPoints.transfer(fluid);
 
     if (alpha)

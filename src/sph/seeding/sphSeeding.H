@@ -47,6 +47,9 @@ public:
         pointField fluidPoints;
         pointField boundaryPoints;
 
+        //- Wall patch of each boundary point (its nearest wall face's)
+        labelList boundaryPatches;
+
         //- Water volume of the alpha field (per unit depth in 2D)
         scalar waterVolume;
 

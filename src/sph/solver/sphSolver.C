@@ -294,6 +294,7 @@ void Foam::sphSolver::seed
         boundary.rhoPrev[i] = boundary.rho[i];
         boundary.m[i] = mass;
         boundary.id[i] = i;
+        boundary.patch[i] = S.boundaryPatches[i];
     }
 
     nFluidInitial_ = fluid.size();
@@ -347,6 +348,7 @@ void Foam::sphSolver::restart
         boundary.uPrev[i] = Zero;
         boundary.m[i] = mass;
         boundary.id[i] = i;
+        boundary.patch[i] = seeding_->boundaryPatches[i];
     }
     // In the order the run wrote them: sorted by cell as sphSystem sorts
     cellLinkedList

@@ -102,6 +102,10 @@ public:
         //  time step limits (one pass over the neighbours)
         virtual void computeRates(const sphSystem&, sphRates&) const = 0;
 
+        //- Force of the fluid on each boundary particle (pressure and
+        //  artificial viscosity, the reaction of the symmetric form)
+        virtual void boundaryForces(const sphSystem&, vectorField& F) const = 0;
+
         //- Shepard density filter of the fluid particles
         virtual void shepardFilter(sphSystem&) const = 0;
 

@@ -53,6 +53,8 @@ public:
 
     virtual void computeRates(const sphSystem& s, sphRates& rates) const;
 
+    virtual void boundaryForces(const sphSystem& s, vectorField& F) const;
+
     virtual void shepardFilter(sphSystem& s) const;
 
     virtual void kernelSums

@@ -178,6 +178,54 @@ void Foam::sphKernelLoops<Kernel>::boundaryRates
 
 
 template<class Kernel>
+void Foam::sphKernelLoops<Kernel>::boundaryForces
+(
+    const sphSystem& s,
+    vectorField& force
+) const
+{
+    const Kernel& K = kernel();
+    const scalar h = h_;
+    const scalar supp2 = sqr(2*h);
+    const scalar eta2 = 0.01*h*h;
+    const scalar alpha = s.params.alpha;
+    const sphParticles& F = s.fluid;
+    const sphParticles& B = s.boundary;
+    const label nB = B.size();
+    force.setSize(nB);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nB; ++i)
+    {
+        const point ri = B.r[i];
+        vector f(Zero);
+        s.fluidCells.forNeighbours
+        (
+            B.cell[i],
+            [&](const label j)
+            {
+                const vector d = ri - F.r[j];
+                const scalar r2 = magSqr(d);
+                if (r2 < supp2 && r2 > 0)
+                {
+                    // v_ij = -v_j for a fixed wall
+                    const scalar vr = -(F.u[j] & d);
+                    scalar term = B.pOverRho2[i] + F.pOverRho2[j];
+                    if (vr < 0)
+                    {
+                        const scalar mu = h*vr/(r2 + eta2);
+                        term -= alpha*(B.c[i] + F.c[j])*mu/(B.rho[i] + F.rho[j]);
+                    }
+                    f -= (B.m[i]*F.m[j]*term*K.gradFactor(std::sqrt(r2)))*d;
+                }
+            }
+        );
+        force[i] = f;
+    }
+}
+
+
+template<class Kernel>
 void Foam::sphKernelLoops<Kernel>::computeRates
 (
     const sphSystem& s,

@@ -1,0 +1,104 @@
+#include "sphWallForce.H"
+#include "sphSampling.H"
+#include "wallPolyPatch.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(sphWallForce, 0);
+    addToRunTimeSelectionTable(functionObject, sphWallForce, dictionary);
+}
+}
+
+
+Foam::functionObjects::sphWallForce::sphWallForce
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    warned_(false)
+{
+    read(dict);
+}
+
+
+bool Foam::functionObjects::sphWallForce::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    const wordRes names(dict.get<wordRes>("patches"));
+    patches_ = mesh_.boundaryMesh().patchSet(names);
+    for (const label patchi : patches_)
+    {
+        if (!isA<wallPolyPatch>(mesh_.boundaryMesh()[patchi]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Patch " << mesh_.boundaryMesh()[patchi].name() << " is not"
+                << " of type wall: only walls have boundary particles"
+                << exit(FatalIOError);
+        }
+    }
+    if (patches_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "No patch matches " << names << ". Patches: "
+            << mesh_.boundaryMesh().names() << exit(FatalIOError);
+    }
+    file_.clear();
+    return true;
+}
+
+
+bool Foam::functionObjects::sphWallForce::write()
+{
+    const sphSystem* s = sphSampling::find(mesh_, *this, warned_);
+    if (!s)
+    {
+        return true;
+    }
+
+    vectorField F;
+    s->kernel->boundaryForces(*s, F);
+    vector total(Zero);
+    forAll(F, i)
+    {
+        if (patches_.found(s->boundary.patch[i]))
+        {
+            total += F[i];
+        }
+    }
+    if (s->nDims == 2)
+    {
+        const boundBox& bb = mesh_.bounds();
+        const Vector<label>& solD = mesh_.solutionD();
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (solD[d] == -1) total *= bb.max()[d] - bb.min()[d];
+        }
+    }
+
+    if (!file_)
+    {
+        const fileName dir
+        (
+            time_.globalPath()/functionObject::outputPrefix/name()
+           /time_.timeName(time_.startTime().value())
+        );
+        mkDir(dir);
+        file_.reset(new OFstream(dir/"force.dat"));
+        *file_ << "# Force of the water on patches";
+        for (const label patchi : patches_.sortedToc())
+        {
+            *file_ << ' ' << mesh_.boundaryMesh()[patchi].name();
+        }
+        *file_ << " (" << type() << ")" << nl
+            << "# Time" << tab << "Fx" << tab << "Fy" << tab << "Fz" << endl;
+    }
+    *file_ << time_.timeOutputValue() << tab << total.x() << tab << total.y()
+        << tab << total.z() << endl;
+    return true;
+}
