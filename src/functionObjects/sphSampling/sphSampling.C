@@ -74,3 +74,15 @@ Foam::sphSampling::sample Foam::sphSampling::interpolate
     const scalar norm = max(sumF, 0.5*domain);
     return sample{min(scalar(1), sumF/domain), p/norm, U/norm, rho/norm};
 }
+
+
+Foam::scalar Foam::sphSampling::depth(const fvMesh& mesh)
+{
+    const boundBox& bb = mesh.bounds();
+    const Vector<label>& solD = mesh.solutionD();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (solD[d] == -1) return bb.max()[d] - bb.min()[d];
+    }
+    return 1;
+}

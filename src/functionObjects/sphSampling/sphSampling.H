@@ -52,6 +52,11 @@ namespace sphSampling
 
     //- Values at point x
     sample interpolate(const sphSystem& s, const point& x);
+
+    //- Thickness of a 2D mesh along its empty direction (1 in 3D): what
+    //  per-unit-depth SPH sums are multiplied by to compare with OpenFOAM's
+    //  integrals over the mesh
+    scalar depth(const fvMesh& mesh);
 }
 }
 

@@ -71,15 +71,7 @@ bool Foam::functionObjects::sphWallForce::write()
             total += F[i];
         }
     }
-    if (s->nDims == 2)
-    {
-        const boundBox& bb = mesh_.bounds();
-        const Vector<label>& solD = mesh_.solutionD();
-        for (direction d = 0; d < 3; ++d)
-        {
-            if (solD[d] == -1) total *= bb.max()[d] - bb.min()[d];
-        }
-    }
+    total *= sphSampling::depth(mesh_);
 
     if (!file_)
     {

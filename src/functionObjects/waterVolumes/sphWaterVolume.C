@@ -1,0 +1,42 @@
+#include "sphWaterVolume.H"
+#include "sphSampling.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(sphWaterVolume, 0);
+    addToRunTimeSelectionTable(functionObject, sphWaterVolume, dictionary);
+}
+}
+
+
+Foam::functionObjects::sphWaterVolume::sphWaterVolume
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    waterVolumeBase(name, runTime, dict),
+    warned_(false)
+{}
+
+
+bool Foam::functionObjects::sphWaterVolume::measure
+(
+    scalar& volume,
+    scalar& mass
+)
+{
+    const sphSystem* s = sphSampling::find(mesh_, *this, warned_);
+    if (!s)
+    {
+        return false;
+    }
+    const scalar d = sphSampling::depth(mesh_);
+    volume = d*sum(s->fluid.m/s->fluid.rho);
+    mass = d*sum(s->fluid.m);
+    return true;
+}

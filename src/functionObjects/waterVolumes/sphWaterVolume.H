@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::functionObjects::sphWaterVolume
+
+Description
+    Volume (sum of m/rho) and mass of the SPH fluid particles; see
+    waterVolumeBase.
+
+SourceFiles
+    sphWaterVolume.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_sphWaterVolume_H
+#define functionObjects_sphWaterVolume_H
+
+#include "waterVolumeBase.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class sphWaterVolume
+:
+    public waterVolumeBase
+{
+    bool warned_;
+
+protected:
+
+    virtual bool measure(scalar& volume, scalar& mass);
+
+public:
+
+    TypeName("sphWaterVolume");
+
+    sphWaterVolume
+    (
+        const word& name,
+        const Time& runTime,
+        const dictionary& dict
+    );
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
