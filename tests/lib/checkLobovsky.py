@@ -1,0 +1,49 @@
+"""Checks of a coarse Lobovsky run compared by sphVofCompare: PASS/FAIL."""
+import csv
+import os
+import sys
+
+case = sys.argv[1]
+out = os.path.join(case, "comparison")
+rows = {(r["measurement"], int(r["index"]), r["quantity"]): float(r["value"])
+        for r in csv.DictReader(open(os.path.join(out, "summary.csv")))}
+
+
+def report(name, ok, why):
+    print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
+
+
+for stem in ("sensors", "gauges", "front", "volume"):
+    report("comparison of %s written" % stem,
+           os.path.exists(os.path.join(out, stem + ".png"))
+           and (stem, 0, "rms_sv") in rows, "missing")
+pictures = [f for f in os.listdir(out) if f.startswith("freeSurface_")]
+report("free-surface pictures written (%d)" % len(pictures),
+       len(pictures) >= 3, "%s" % pictures)
+
+# Both solvers hit the right wall near the experiment's first impact
+exp = rows[("sensors", 0, "exp_onset")]
+for solver in ("sph", "vof"):
+    onset = rows.get(("sensors", 0, solver + "_onset"))
+    report("%s impact at sensor 1 within 0.05 s of the experiment (%.3f s vs"
+           " %.3f s)" % (solver.upper(), onset, exp),
+           onset == onset and abs(onset - exp) < 0.05, "onset %s" % onset)
+
+# Water levels: SPH and VOF agree, and both follow the experiment
+for i in range(4):
+    sv = rows[("gauges", i, "rms_sv")]
+    se = rows[("gauges", i, "rms_se")]
+    ve = rows[("gauges", i, "rms_ve")]
+    report("gauge H%d: RMS SPH-VOF %.4f m, SPH-exp %.4f m, VOF-exp %.4f m"
+           " (all < 0.02 m)" % (i + 1, sv, se, ve),
+           max(sv, se, ve) < 0.02, "too far apart")
+
+# Volume balance of both (summary: volume is one series)
+with open(os.path.join(out, "volume.csv")) as f:
+    data = list(csv.DictReader(f))
+for solver in ("sph", "vof"):
+    v = [float(r[solver + "0"]) for r in data]
+    change = max(abs(x / v[0] - 1) for x in v)
+    report("%s water volume kept within 0.5%% (%.3f%%)" % (solver.upper(),
+                                                        100 * change),
+           change < 0.005, "changes by %.3f%%" % (100 * change))
