@@ -1,4 +1,5 @@
 #include "sphProbes.H"
+#include "functionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 #include "IOmanip.H"
 
@@ -53,16 +54,11 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
 
 void Foam::functionObjects::sphProbes::openFiles()
 {
-    const fileName dir
-    (
-        time_.globalPath()/functionObject::outputPrefix/name()
-       /time_.timeName(time_.startTime().value())
-    );
-    mkDir(dir);
     const unsigned w = IOstream::defaultPrecision() + 7;
     for (const word& f : fields_)
     {
-        OFstream* os = new OFstream(dir/f);
+        autoPtr<OFstream> file = functionObjectTools::newFile(*this, time_, f);
+        OFstream* os = file.get();
         forAll(locations_, i)
         {
             *os << "# Probe " << i << ' ' << locations_[i] << nl;
@@ -74,7 +70,7 @@ void Foam::functionObjects::sphProbes::openFiles()
         }
         *os << nl << '#' << setw(IOstream::defaultPrecision() + 6) << "Time"
             << endl;
-        files_.insert(f, autoPtr<OFstream>(os));
+        files_.insert(f, std::move(file));
     }
 }
 

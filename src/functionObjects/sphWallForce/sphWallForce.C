@@ -1,5 +1,6 @@
 #include "sphWallForce.H"
 #include "sphSampling.H"
+#include "functionObjectTools.H"
 #include "wallPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -75,13 +76,7 @@ bool Foam::functionObjects::sphWallForce::write()
 
     if (!file_)
     {
-        const fileName dir
-        (
-            time_.globalPath()/functionObject::outputPrefix/name()
-           /time_.timeName(time_.startTime().value())
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"force.dat"));
+        file_ = functionObjectTools::newFile(*this, time_, "force.dat");
         *file_ << "# Force of the water on patches";
         for (const label patchi : patches_.sortedToc())
         {

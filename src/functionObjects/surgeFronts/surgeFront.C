@@ -1,5 +1,5 @@
 #include "surgeFront.H"
-#include "volFields.H"
+#include "functionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -27,15 +27,10 @@ Foam::functionObjects::surgeFront::surgeFront
 
 bool Foam::functionObjects::surgeFront::front(scalar& position)
 {
-    const volScalarField* alpha = mesh_.findObject<volScalarField>(alphaName_);
+    const volScalarField* alpha =
+        functionObjectTools::findAlpha(mesh_, *this, alphaName_, warned_);
     if (!alpha)
     {
-        if (!warned_)
-        {
-            Info<< type() << ' ' << name() << ": no field " << alphaName_
-                << " in this run; inactive" << endl;
-            warned_ = true;
-        }
         return false;
     }
     position = -GREAT;

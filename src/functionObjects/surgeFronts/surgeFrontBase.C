@@ -1,4 +1,5 @@
 #include "surgeFrontBase.H"
+#include "functionObjectTools.H"
 
 Foam::functionObjects::surgeFrontBase::surgeFrontBase
 (
@@ -38,13 +39,7 @@ bool Foam::functionObjects::surgeFrontBase::write()
     }
     if (!file_)
     {
-        const fileName dir
-        (
-            time_.globalPath()/functionObject::outputPrefix/name()
-           /time_.timeName(time_.startTime().value())
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"surgeFront.dat"));
+        file_ = functionObjectTools::newFile(*this, time_, "surgeFront.dat");
         *file_
             << "# Surge front (" << type() << ") along " << direction_ << nl
             << "# Time" << tab << "front" << endl;

@@ -1,4 +1,5 @@
 #include "interfaceHeight.H"
+#include "functionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -27,13 +28,7 @@ Foam::functionObjects::interfaceHeight::interfaceHeight
 
 bool Foam::functionObjects::interfaceHeight::ready()
 {
-    alpha_ = mesh_.findObject<volScalarField>(alphaName_);
-    if (!alpha_ && !warned_)
-    {
-        Info<< type() << ' ' << name() << ": no field " << alphaName_
-            << " in this run; inactive" << endl;
-        warned_ = true;
-    }
+    alpha_ = functionObjectTools::findAlpha(mesh_, *this, alphaName_, warned_);
     return alpha_ != nullptr;
 }
 

@@ -1,4 +1,5 @@
 #include "waterGauge.H"
+#include "functionObjectTools.H"
 #include "uniformDimensionedFields.H"
 #include "IOmanip.H"
 
@@ -93,14 +94,8 @@ void Foam::functionObjects::waterGauge::makeLines()
 
 void Foam::functionObjects::waterGauge::openFiles()
 {
-    const fileName dir
-    (
-        time_.globalPath()/functionObject::outputPrefix/name()
-       /time_.timeName(time_.startTime().value())
-    );
-    mkDir(dir);
-    heightFile_.reset(new OFstream(dir/"height.dat"));
-    positionFile_.reset(new OFstream(dir/"position.dat"));
+    heightFile_ = functionObjectTools::newFile(*this, time_, "height.dat");
+    positionFile_ = functionObjectTools::newFile(*this, time_, "position.dat");
 
     for (OFstream* os : {heightFile_.get(), positionFile_.get()})
     {

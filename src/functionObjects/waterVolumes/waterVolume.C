@@ -1,5 +1,5 @@
 #include "waterVolume.H"
-#include "volFields.H"
+#include "functionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -32,15 +32,10 @@ bool Foam::functionObjects::waterVolume::measure
     scalar& mass
 )
 {
-    const volScalarField* alpha = mesh_.findObject<volScalarField>(alphaName_);
+    const volScalarField* alpha =
+        functionObjectTools::findAlpha(mesh_, *this, alphaName_, warned_);
     if (!alpha)
     {
-        if (!warned_)
-        {
-            Info<< type() << ' ' << name() << ": no field " << alphaName_
-                << " in this run; inactive" << endl;
-            warned_ = true;
-        }
         return false;
     }
     volume = gSum(alpha->primitiveField()*mesh_.V());

@@ -1,4 +1,5 @@
 #include "waterVolumeBase.H"
+#include "functionObjectTools.H"
 
 Foam::functionObjects::waterVolumeBase::waterVolumeBase
 (
@@ -23,13 +24,7 @@ bool Foam::functionObjects::waterVolumeBase::write()
     }
     if (!file_)
     {
-        const fileName dir
-        (
-            time_.globalPath()/functionObject::outputPrefix/name()
-           /time_.timeName(time_.startTime().value())
-        );
-        mkDir(dir);
-        file_.reset(new OFstream(dir/"volume.dat"));
+        file_ = functionObjectTools::newFile(*this, time_, "volume.dat");
         *file_ << "# Water volume and mass (" << type() << ")" << nl
             << "# Time" << tab << "volume" << tab << "mass" << endl;
     }

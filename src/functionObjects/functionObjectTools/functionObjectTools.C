@@ -1,0 +1,37 @@
+#include "functionObjectTools.H"
+#include "OSspecific.H"
+
+Foam::autoPtr<Foam::OFstream> Foam::functionObjectTools::newFile
+(
+    const functionObject& fo,
+    const Time& time,
+    const word& file
+)
+{
+    const fileName dir
+    (
+        time.globalPath()/functionObject::outputPrefix/fo.name()
+       /time.timeName(time.startTime().value())
+    );
+    mkDir(dir);
+    return autoPtr<OFstream>(new OFstream(dir/file));
+}
+
+
+const Foam::volScalarField* Foam::functionObjectTools::findAlpha
+(
+    const fvMesh& mesh,
+    const functionObject& fo,
+    const word& alphaName,
+    bool& warned
+)
+{
+    const volScalarField* alpha = mesh.findObject<volScalarField>(alphaName);
+    if (!alpha && !warned)
+    {
+        Info<< fo.type() << ' ' << fo.name() << ": no field " << alphaName
+            << " in this run; inactive" << endl;
+        warned = true;
+    }
+    return alpha;
+}

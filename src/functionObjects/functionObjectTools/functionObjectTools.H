@@ -1,0 +1,46 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::functionObjectTools
+
+Description
+    What the project's function objects share: their output file in
+    postProcessing/<name>/<startTime>/, and the volume fraction of a VOF
+    run (none in a sphFoam run: the function object then says once that it
+    is inactive).
+
+SourceFiles
+    functionObjectTools.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjectTools_H
+#define functionObjectTools_H
+
+#include "functionObject.H"
+#include "volFields.H"
+#include "OFstream.H"
+
+namespace Foam
+{
+namespace functionObjectTools
+{
+    //- A new file postProcessing/<fo name>/<startTime>/<file>
+    autoPtr<OFstream> newFile
+    (
+        const functionObject& fo,
+        const Time& time,
+        const word& file
+    );
+
+    //- The volume fraction field, or nullptr (said once, through warned)
+    const volScalarField* findAlpha
+    (
+        const fvMesh& mesh,
+        const functionObject& fo,
+        const word& alphaName,
+        bool& warned
+    );
+}
+}
+
+#endif
