@@ -17,7 +17,7 @@ const Foam::wordList knownEntries
     "dx", "kernel", "coefh", "rho0", "gamma", "coefSound", "c0", "momentum",
     "alpha", "xsphEpsilon", "CFL", "verletSteps", "shepardSteps",
     "boundaryLayers", "alphaField", "maxLostFraction", "densityRange",
-    "logInterval"
+    "logInterval", "writeFormats"
 });
 
 template<class T>

@@ -80,6 +80,7 @@ Foam::sphSolver::sphSolver
     g_(Zero),
     nLayers_(params_.nBoundaryLayers(mesh.nSolutionD())),
     search_(mesh, polyMesh::FACE_PLANES),
+    formats_(runTime, properties_),
     cloudName_("sphCloud"),
     step_(0),
     writeOrigin_(runTime.startTime().value()),
@@ -466,6 +467,7 @@ void Foam::sphSolver::write()
     const label nMoved =
         sphStateIO::writeCloud(mesh_, search_, cloudName_, s.fluid);
     sphStateIO::writeBoundary(mesh_, s.boundary);
+    formats_.write(s.fluid, s.boundary);
 
     dictionary state;
     state.add("time", runTime_.value());

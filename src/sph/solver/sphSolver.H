@@ -29,6 +29,7 @@ SourceFiles
 #include "sphSeeding.H"
 #include "clockTime.H"
 #include "sphSystemObject.H"
+#include "sphOutputFormats.H"
 
 namespace Foam
 {
@@ -48,6 +49,7 @@ class sphSolver
         autoPtr<sphSystemObject> registration_;
         meshSearch search_;
         sphRates rates_;
+        sphOutputFormats formats_;
 
         word cloudName_;
 

@@ -1,0 +1,274 @@
+#include "sphH5PartWriter.H"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <sys/stat.h>
+
+namespace
+{
+
+void check(const bool ok, const std::string& what)
+{
+    if (!ok)
+    {
+        throw std::runtime_error("HDF5: " + what);
+    }
+}
+
+
+bool exists(const std::string& path)
+{
+    struct stat st;
+    return stat(path.c_str(), &st) == 0;
+}
+
+
+//- A chunked, compressed 1D dataset in group
+template<class Value>
+void writeDataset
+(
+    const hid_t group,
+    const char* name,
+    const hid_t type,
+    const std::vector<Value>& values
+)
+{
+    const hsize_t n = values.size();
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    if (n > 0)
+    {
+        const hsize_t chunk = std::min<hsize_t>(n, 65536);
+        H5Pset_chunk(props, 1, &chunk);
+        H5Pset_shuffle(props);
+        H5Pset_deflate(props, 4);
+    }
+    const hid_t set =
+        H5Dcreate2(group, name, type, space, H5P_DEFAULT, props, H5P_DEFAULT);
+    check(set >= 0, std::string("cannot create dataset ") + name);
+    if (n > 0)
+    {
+        check
+        (
+            H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data())
+         >= 0,
+            std::string("cannot write dataset ") + name
+        );
+    }
+    H5Dclose(set);
+    H5Pclose(props);
+    H5Sclose(space);
+}
+
+
+struct stepVisit
+{
+    std::vector<Foam::sphSeriesEntry> steps;
+};
+
+
+herr_t visitGroup(hid_t file, const char* name, const H5L_info_t*, void* data)
+{
+    const std::string group(name);
+    if (group.compare(0, 5, "Step#") != 0)
+    {
+        return 0;
+    }
+    Foam::sphSeriesEntry e{0, group, 0};
+    const hid_t g = H5Gopen2(file, name, H5P_DEFAULT);
+    const hid_t attr = H5Aopen(g, "TimeValue", H5P_DEFAULT);
+    H5Aread(attr, H5T_NATIVE_DOUBLE, &e.time);
+    H5Aclose(attr);
+    const hid_t set = H5Dopen2(g, "x", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    e.n = H5Sget_simple_extent_npoints(space);
+    H5Sclose(space);
+    H5Dclose(set);
+    H5Gclose(g);
+    static_cast<stepVisit*>(data)->steps.push_back(e);
+    return 0;
+}
+
+
+int stepNumber(const Foam::sphSeriesEntry& e)
+{
+    return std::stoi(e.file.substr(5));
+}
+
+}
+
+
+Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
+(
+    const std::string& path,
+    const double time,
+    const std::vector<sphParticleArrays>& sets
+)
+{
+    const std::vector<sphSeriesEntry> before = steps(path, 1e300);
+    const int number = before.empty() ? 0 : stepNumber(before.back()) + 1;
+    const std::string groupName = "Step#" + std::to_string(number);
+
+    const hid_t file =
+        exists(path)
+      ? H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT)
+      : H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
+    check(file >= 0, "cannot open " + path);
+
+    const hid_t group = H5Gcreate2
+    (
+        file, groupName.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT
+    );
+    check(group >= 0, "cannot create " + groupName + " in " + path);
+
+    const hid_t scalar = H5Screate(H5S_SCALAR);
+    const hid_t attr = H5Acreate2
+    (
+        group, "TimeValue", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT
+    );
+    H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
+    H5Aclose(attr);
+    H5Sclose(scalar);
+
+    std::size_t total = 0;
+    for (const auto& s : sets) total += s.n;
+    std::vector<double> v(total);
+    auto component = [&](const double* sphParticleArrays::* member, int d, int stride)
+    {
+        std::size_t k = 0;
+        for (const auto& s : sets)
+        {
+            for (std::size_t i = 0; i < s.n; ++i) v[k++] = (s.*member)[stride*i + d];
+        }
+        return v;
+    };
+    writeDataset(group, "x", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 0, 3));
+    writeDataset(group, "y", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 1, 3));
+    writeDataset(group, "z", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 2, 3));
+    writeDataset(group, "Ux", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 0, 3));
+    writeDataset(group, "Uy", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 1, 3));
+    writeDataset(group, "Uz", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 2, 3));
+    writeDataset(group, "p", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::p, 0, 1));
+    writeDataset(group, "rho", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::rho, 0, 1));
+    writeDataset(group, "mass", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::mass, 0, 1));
+
+    std::vector<int> ids(total), types(total);
+    std::size_t k = 0;
+    for (const auto& s : sets)
+    {
+        for (std::size_t i = 0; i < s.n; ++i, ++k)
+        {
+            ids[k] = s.id[i];
+            types[k] = s.type;
+        }
+    }
+    writeDataset(group, "id", H5T_NATIVE_INT, ids);
+    writeDataset(group, "type", H5T_NATIVE_INT, types);
+
+    H5Gclose(group);
+    check(H5Fclose(file) >= 0, "cannot close " + path);
+    return sphSeriesEntry{time, groupName, total};
+}
+
+
+std::vector<Foam::sphSeriesEntry> Foam::sphH5PartWriter::steps
+(
+    const std::string& path,
+    const double keepUntil
+)
+{
+    stepVisit visit;
+    if (!exists(path))
+    {
+        return visit.steps;
+    }
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    check(file >= 0, "cannot open " + path);
+    H5Literate(file, H5_INDEX_NAME, H5_ITER_NATIVE, nullptr, visitGroup, &visit);
+    std::sort
+    (
+        visit.steps.begin(), visit.steps.end(),
+        [](const sphSeriesEntry& a, const sphSeriesEntry& b)
+        { return stepNumber(a) < stepNumber(b); }
+    );
+    std::vector<sphSeriesEntry> kept;
+    for (const auto& e : visit.steps)
+    {
+        if (e.time > keepUntil)
+        {
+            H5Ldelete(file, e.file.c_str(), H5P_DEFAULT);
+        }
+        else
+        {
+            kept.push_back(e);
+        }
+    }
+    H5Fclose(file);
+    return kept;
+}
+
+
+void Foam::sphH5PartWriter::writeXdmf
+(
+    const std::string& xmfPath,
+    const std::string& h5File,
+    const std::vector<sphSeriesEntry>& steps
+)
+{
+    const std::string tmp = xmfPath + ".tmp";
+    {
+        std::ofstream os(tmp);
+        os.precision(17);
+        os  << "<?xml version=\"1.0\" ?>\n"
+            << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+            << "<Xdmf Version=\"3.0\">\n <Domain>\n"
+            << "  <Grid Name=\"sphFoam\" GridType=\"Collection\""
+            << " CollectionType=\"Temporal\">\n";
+        for (const auto& s : steps)
+        {
+            auto item = [&](const std::string& set, const char* type)
+            {
+                os  << "      <DataItem Dimensions=\"" << s.n << "\""
+                    << " NumberType=\"" << type << "\" Precision=\""
+                    << (type[0] == 'I' ? 4 : 8) << "\" Format=\"HDF\">"
+                    << h5File << ":/" << s.file << "/" << set
+                    << "</DataItem>\n";
+            };
+            os  << "   <Grid Name=\"" << s.file << "\" GridType=\"Uniform\">\n"
+                << "    <Time Value=\"" << s.time << "\"/>\n"
+                << "    <Topology TopologyType=\"Polyvertex\""
+                << " NumberOfElements=\"" << s.n << "\"/>\n"
+                << "    <Geometry GeometryType=\"X_Y_Z\">\n";
+            item("x", "Float"); item("y", "Float"); item("z", "Float");
+            os  << "    </Geometry>\n";
+            for (const char* name : {"p", "rho", "mass", "id", "type"})
+            {
+                const bool integer =
+                    std::string(name) == "id" || std::string(name) == "type";
+                os  << "    <Attribute Name=\"" << name << "\""
+                    << " AttributeType=\"Scalar\" Center=\"Node\">\n";
+                item(name, integer ? "Int" : "Float");
+                os  << "    </Attribute>\n";
+            }
+            os  << "    <Attribute Name=\"U\" AttributeType=\"Vector\""
+                << " Center=\"Node\">\n"
+                << "     <DataItem ItemType=\"Function\" Function=\"JOIN($0,"
+                << " $1, $2)\" Dimensions=\"" << s.n << " 3\">\n";
+            item("Ux", "Float"); item("Uy", "Float"); item("Uz", "Float");
+            os  << "     </DataItem>\n    </Attribute>\n   </Grid>\n";
+        }
+        os  << "  </Grid>\n </Domain>\n</Xdmf>\n";
+        if (!os)
+        {
+            throw std::runtime_error("cannot write " + tmp);
+        }
+    }
+    if (std::rename(tmp.c_str(), xmfPath.c_str()) != 0)
+    {
+        throw std::runtime_error("cannot rename " + tmp + " to " + xmfPath);
+    }
+}

@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::sphH5PartWriter
+
+Description
+    HDF5 output written with the HDF5 library, in the H5Part layout: one file
+    per run, a group Step#<n> per written time with the attribute TimeValue
+    and datasets x, y, z, Ux, Uy, Uz, p, rho, mass, id and type (0 fluid,
+    1 boundary), chunked and deflate-compressed. Each write opens the file,
+    appends its step and closes it, so a run that is killed leaves every
+    step written before it readable. An XDMF file beside it (rewritten, then
+    renamed into place, at each write) lets ParaView and VisIt open the
+    series without plugins.
+
+SourceFiles
+    sphH5PartWriter.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphH5PartWriter_H
+#define sphH5PartWriter_H
+
+#include "sphParticleArrays.H"
+
+namespace Foam
+{
+namespace sphH5PartWriter
+{
+    //- Append a step (file created if absent); returns the step's entry
+    //  (file holds the group name)
+    sphSeriesEntry appendStep
+    (
+        const std::string& path,
+        const double time,
+        const std::vector<sphParticleArrays>& sets
+    );
+
+    //- The steps of an existing file, in order (none if there is no file);
+    //  steps later than keepUntil are deleted first (a restart)
+    std::vector<sphSeriesEntry> steps
+    (
+        const std::string& path,
+        const double keepUntil
+    );
+
+    //- Write the XDMF description of the steps of h5File
+    void writeXdmf
+    (
+        const std::string& xmfPath,
+        const std::string& h5File,
+        const std::vector<sphSeriesEntry>& steps
+    );
+}
+}
+
+#endif

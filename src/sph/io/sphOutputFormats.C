@@ -1,0 +1,129 @@
+#include "sphOutputFormats.H"
+#include "sphVTKWriter.H"
+#include "sphH5PartWriter.H"
+#include "OSspecific.H"
+
+const Foam::wordList Foam::sphOutputFormats::names({"foam", "vtk", "hdf5"});
+
+namespace
+{
+
+Foam::sphParticleArrays arrays(const Foam::sphParticles& s, const int type)
+{
+    static_assert(sizeof(Foam::label) == sizeof(int), "32-bit labels");
+    return Foam::sphParticleArrays
+    {
+        std::size_t(s.size()),
+        reinterpret_cast<const double*>(s.r.cdata()),
+        reinterpret_cast<const double*>(s.u.cdata()),
+        s.p.cdata(),
+        s.rho.cdata(),
+        s.m.cdata(),
+        s.id.cdata(),
+        type
+    };
+}
+
+}
+
+
+Foam::sphOutputFormats::sphOutputFormats
+(
+    const Time& time,
+    const dictionary& dict
+)
+:
+    time_(time),
+    vtk_(false),
+    hdf5_(false)
+{
+    const wordList formats
+    (
+        dict.getOrDefault<wordList>("writeFormats", wordList({"foam"}))
+    );
+    for (const word& f : formats)
+    {
+        if (!names.found(f))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown format '" << f << "' in writeFormats. Valid"
+                << " formats are " << names << exit(FatalIOError);
+        }
+        vtk_ = vtk_ || f == "vtk";
+        hdf5_ = hdf5_ || f == "hdf5";
+    }
+
+    // A restart continues the series from the start time
+    const scalar t0 = time.value() + 0.5*SMALL;
+    if (vtk_)
+    {
+        for (const auto& e : sphVTKWriter::readPvd(time.path()/"VTK/sphFoam.pvd"))
+        {
+            if (e.time <= t0) vtkSeries_.push_back(e);
+        }
+    }
+    if (hdf5_)
+    {
+        h5Steps_ = sphH5PartWriter::steps(time.path()/"sphFoam.h5part", t0);
+    }
+}
+
+
+void Foam::sphOutputFormats::writeVtp
+(
+    const fileName& path,
+    const scalar time,
+    const sphParticles& fluid,
+    const sphParticles& boundary
+)
+{
+    sphVTKWriter::writeVtp(path, time, {arrays(fluid, 0), arrays(boundary, 1)});
+}
+
+
+void Foam::sphOutputFormats::write
+(
+    const sphParticles& fluid,
+    const sphParticles& boundary
+)
+{
+    const scalar t = time_.value();
+    try
+    {
+        if (vtk_)
+        {
+            const fileName dir(time_.path()/"VTK");
+            mkDir(dir);
+            const word name("sphFoam_" + time_.timeName() + ".vtp");
+            writeVtp(dir/name, t, fluid, boundary);
+            while (!vtkSeries_.empty() && vtkSeries_.back().time >= t)
+            {
+                vtkSeries_.pop_back();
+            }
+            vtkSeries_.push_back({t, name, std::size_t(fluid.size())});
+            sphVTKWriter::writePvd(dir/"sphFoam.pvd", vtkSeries_);
+        }
+        if (hdf5_)
+        {
+            h5Steps_.push_back
+            (
+                sphH5PartWriter::appendStep
+                (
+                    time_.path()/"sphFoam.h5part",
+                    t,
+                    {arrays(fluid, 0), arrays(boundary, 1)}
+                )
+            );
+            sphH5PartWriter::writeXdmf
+            (
+                time_.path()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
+            );
+        }
+    }
+    catch (const std::exception& err)
+    {
+        FatalErrorInFunction
+            << "Writing the particles at time " << time_.timeName()
+            << " failed: " << err.what() << exit(FatalError);
+    }
+}

@@ -1,0 +1,162 @@
+#include "sphVTKWriter.H"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace
+{
+
+template<class ArrayType, class Value>
+void addArray
+(
+    vtkPolyData* pd,
+    const char* name,
+    const int nComp,
+    const std::vector<Foam::sphParticleArrays>& sets,
+    const Value* Foam::sphParticleArrays::* member
+)
+{
+    vtkNew<ArrayType> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(nComp);
+    std::size_t total = 0;
+    for (const auto& s : sets) total += s.n;
+    a->SetNumberOfTuples(total);
+    std::size_t k = 0;
+    for (const auto& s : sets)
+    {
+        const Value* v = s.*member;
+        for (std::size_t i = 0; i < s.n*nComp; ++i)
+        {
+            a->SetValue(k++, v[i]);
+        }
+    }
+    pd->GetPointData()->AddArray(a);
+}
+
+}
+
+
+void Foam::sphVTKWriter::writeVtp
+(
+    const std::string& path,
+    const double time,
+    const std::vector<sphParticleArrays>& sets
+)
+{
+    std::size_t total = 0;
+    for (const auto& s : sets) total += s.n;
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(total);
+    vtkNew<vtkCellArray> vertices;
+    vtkNew<vtkIntArray> type;
+    type->SetName("type");
+    type->SetNumberOfTuples(total);
+
+    vtkIdType k = 0;
+    for (const auto& s : sets)
+    {
+        for (std::size_t i = 0; i < s.n; ++i, ++k)
+        {
+            points->SetPoint(k, s.position + 3*i);
+            vertices->InsertNextCell(1, &k);
+            type->SetValue(k, s.type);
+        }
+    }
+
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(points);
+    pd->SetVerts(vertices);
+    pd->GetPointData()->AddArray(type);
+    addArray<vtkIntArray>(pd, "id", 1, sets, &sphParticleArrays::id);
+    addArray<vtkDoubleArray>(pd, "U", 3, sets, &sphParticleArrays::U);
+    addArray<vtkDoubleArray>(pd, "p", 1, sets, &sphParticleArrays::p);
+    addArray<vtkDoubleArray>(pd, "rho", 1, sets, &sphParticleArrays::rho);
+    addArray<vtkDoubleArray>(pd, "mass", 1, sets, &sphParticleArrays::mass);
+
+    vtkNew<vtkDoubleArray> timeValue;
+    timeValue->SetName("TimeValue");
+    timeValue->InsertNextValue(time);
+    pd->GetFieldData()->AddArray(timeValue);
+
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(pd);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    if (!writer->Write())
+    {
+        throw std::runtime_error("cannot write " + path);
+    }
+}
+
+
+void Foam::sphVTKWriter::writePvd
+(
+    const std::string& path,
+    const std::vector<sphSeriesEntry>& entries
+)
+{
+    // Write beside, then rename: a killed run never leaves half a file
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream os(tmp);
+        os.precision(17);
+        os  << "<?xml version=\"1.0\"?>\n"
+            << "<VTKFile type=\"Collection\" version=\"0.1\">\n"
+            << "  <Collection>\n";
+        for (const auto& e : entries)
+        {
+            os  << "    <DataSet timestep=\"" << e.time
+                << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
+        }
+        os  << "  </Collection>\n</VTKFile>\n";
+        if (!os)
+        {
+            throw std::runtime_error("cannot write " + tmp);
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    {
+        throw std::runtime_error("cannot rename " + tmp + " to " + path);
+    }
+}
+
+
+std::vector<Foam::sphSeriesEntry> Foam::sphVTKWriter::readPvd
+(
+    const std::string& path
+)
+{
+    std::vector<sphSeriesEntry> entries;
+    std::ifstream is(path);
+    std::string line;
+    while (std::getline(is, line))
+    {
+        const auto t = line.find("timestep=\"");
+        const auto f = line.find("file=\"");
+        if (t == std::string::npos || f == std::string::npos) continue;
+        sphSeriesEntry e;
+        e.time = std::stod(line.substr(t + 10));
+        const auto end = line.find('"', f + 6);
+        e.file = line.substr(f + 6, end - f - 6);
+        e.n = 0;
+        entries.push_back(e);
+    }
+    return entries;
+}

@@ -1,0 +1,45 @@
+/*---------------------------------------------------------------------------*\
+Namespace
+    Foam::sphVTKWriter
+
+Description
+    VTK output written with the VTK library: a .vtp PolyData file per time
+    with all particles (fluid and boundary, told apart by `type`) and every
+    particle field, binary, appended and zlib compressed; and a .pvd time
+    series so that ParaView plays a run with one open.
+
+SourceFiles
+    sphVTKWriter.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphVTKWriter_H
+#define sphVTKWriter_H
+
+#include "sphParticleArrays.H"
+
+namespace Foam
+{
+namespace sphVTKWriter
+{
+    //- Write the particle sets into one PolyData file
+    void writeVtp
+    (
+        const std::string& path,
+        const double time,
+        const std::vector<sphParticleArrays>& sets
+    );
+
+    //- Write a ParaView collection (.pvd) of the series
+    void writePvd
+    (
+        const std::string& path,
+        const std::vector<sphSeriesEntry>& entries
+    );
+
+    //- Entries of an existing .pvd (none if there is no such file)
+    std::vector<sphSeriesEntry> readPvd(const std::string& path);
+}
+}
+
+#endif
