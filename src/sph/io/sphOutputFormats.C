@@ -37,21 +37,11 @@ Foam::sphOutputFormats::sphOutputFormats
     vtk_(false),
     hdf5_(false)
 {
-    const wordList formats
+    select
     (
-        dict.getOrDefault<wordList>("writeFormats", wordList({"foam"}))
+        dict.getOrDefault<wordList>("writeFormats", wordList({"foam"})),
+        &dict
     );
-    for (const word& f : formats)
-    {
-        if (!names.found(f))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown format '" << f << "' in writeFormats. Valid"
-                << " formats are " << names << exit(FatalIOError);
-        }
-        vtk_ = vtk_ || f == "vtk";
-        hdf5_ = hdf5_ || f == "hdf5";
-    }
 
     // A restart continues the series from the start time
     const scalar t0 = time.value() + 0.5*SMALL;
@@ -65,6 +55,46 @@ Foam::sphOutputFormats::sphOutputFormats
     if (hdf5_)
     {
         h5Steps_ = sphH5PartWriter::steps(time.path()/"sphFoam.h5part", t0);
+    }
+}
+
+
+Foam::sphOutputFormats::sphOutputFormats
+(
+    const Time& time,
+    const wordList& formats
+)
+:
+    time_(time),
+    vtk_(false),
+    hdf5_(false)
+{
+    select(formats, nullptr);
+}
+
+
+void Foam::sphOutputFormats::select
+(
+    const wordList& formats,
+    const dictionary* dict
+)
+{
+    for (const word& f : formats)
+    {
+        if (!names.found(f))
+        {
+            if (dict)
+            {
+                FatalIOErrorInFunction(*dict)
+                    << "Unknown format '" << f << "' in writeFormats. Valid"
+                    << " formats are " << names << exit(FatalIOError);
+            }
+            FatalErrorInFunction
+                << "Unknown format '" << f << "'. Valid formats are "
+                << names << exit(FatalError);
+        }
+        vtk_ = vtk_ || f == "vtk";
+        hdf5_ = hdf5_ || f == "hdf5";
     }
 }
 

@@ -42,9 +42,20 @@ public:
     //- The valid names of writeFormats
     static const wordList names;
 
+    //- The formats of writeFormats in dict; a restart continues their
+    //  series from the start time
     sphOutputFormats(const Time& time, const dictionary& dict);
 
+    //- The given formats, with series started afresh (a converter)
+    sphOutputFormats(const Time& time, const wordList& formats);
+
     bool any() const { return vtk_ || hdf5_; }
+
+private:
+
+    void select(const wordList& formats, const dictionary* dict);
+
+public:
 
     //- Write the particles at the current time in the chosen formats
     void write(const sphParticles& fluid, const sphParticles& boundary);

@@ -641,3 +641,18 @@ void Foam::sphSolver::reportPerformance() const
         << "    peak memory per particle "
         << peakMemory()/max(nF + nB, 1) << " bytes" << nl << endl;
 }
+
+
+void Foam::sphSolver::reload()
+{
+    sphSystem& s = system_();
+    sphStateIO::readCloud(mesh_, cloudName_, s.fluid);
+    sphStateIO::readBoundary(mesh_, s.boundary);
+    s.prepare();
+}
+
+
+void Foam::sphSolver::writeParticles(sphOutputFormats& formats) const
+{
+    formats.write(system_->fluid, system_->boundary);
+}

@@ -109,6 +109,12 @@ public:
 
         //- Write particle counts, neighbours and speed
         void reportPerformance() const;
+
+        //- Read the particles of the current time (a converter's use)
+        void reload();
+
+        //- Write the particles in the given formats
+        void writeParticles(sphOutputFormats& formats) const;
 };
 
 } // End namespace Foam
