@@ -2,11 +2,19 @@
 #include "sphVTKWriter.H"
 #include "sphH5PartWriter.H"
 #include "OSspecific.H"
+#include "StringStream.H"
+#include <chrono>
 
 const Foam::wordList Foam::sphOutputFormats::names({"foam", "vtk", "hdf5"});
 
 namespace
 {
+
+double wallSeconds()
+{
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
 
 Foam::sphParticleArrays arrays(const Foam::sphParticles& s, const int type)
 {
@@ -111,17 +119,19 @@ void Foam::sphOutputFormats::writeVtp
 }
 
 
-void Foam::sphOutputFormats::write
+Foam::string Foam::sphOutputFormats::write
 (
     const sphParticles& fluid,
     const sphParticles& boundary
 )
 {
     const scalar t = time_.value();
+    OStringStream timing;
     try
     {
         if (vtk_)
         {
+            const double start = wallSeconds();
             const fileName dir(time_.path()/"VTK");
             mkDir(dir);
             const word name("sphFoam_" + time_.timeName() + ".vtp");
@@ -132,9 +142,11 @@ void Foam::sphOutputFormats::write
             }
             vtkSeries_.push_back({t, name, std::size_t(fluid.size())});
             sphVTKWriter::writePvd(dir/"sphFoam.pvd", vtkSeries_);
+            timing << ", vtk " << wallSeconds() - start << " s";
         }
         if (hdf5_)
         {
+            const double start = wallSeconds();
             h5Steps_.push_back
             (
                 sphH5PartWriter::appendStep
@@ -148,6 +160,7 @@ void Foam::sphOutputFormats::write
             (
                 time_.path()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
             );
+            timing << ", hdf5 " << wallSeconds() - start << " s";
         }
     }
     catch (const std::exception& err)
@@ -156,4 +169,5 @@ void Foam::sphOutputFormats::write
             << "Writing the particles at time " << time_.timeName()
             << " failed: " << err.what() << exit(FatalError);
     }
+    return timing.str();
 }

@@ -57,8 +57,9 @@ private:
 
 public:
 
-    //- Write the particles at the current time in the chosen formats
-    void write(const sphParticles& fluid, const sphParticles& boundary);
+    //- Write the particles at the current time in the chosen formats;
+    //  returns what was written with its wall time, for the log
+    string write(const sphParticles& fluid, const sphParticles& boundary);
 
     //- The VTK PolyData file of one time (for sphToVTK too)
     static void writeVtp

@@ -464,10 +464,10 @@ void Foam::sphSolver::write()
 {
     const sphSystem& s = system_();
 
+    const double start = wallSeconds();
     const label nMoved =
         sphStateIO::writeCloud(mesh_, search_, cloudName_, s.fluid);
     sphStateIO::writeBoundary(mesh_, s.boundary);
-    formats_.write(s.fluid, s.boundary);
 
     dictionary state;
     state.add("time", runTime_.value());
@@ -480,9 +480,12 @@ void Foam::sphSolver::write()
     state.add("nLost", nLost_);
     state.add("nBoundary", s.boundary.size());
     sphStateIO::writeState(mesh_, state);
+    const double foamSeconds = wallSeconds() - start;
+    const string others = formats_.write(s.fluid, s.boundary);
 
     Info<< "Writing " << cloudName_ << " at time " << runTime_.timeName()
-        << ": " << s.fluid.size() << " particles";
+        << ": " << s.fluid.size() << " particles (foam " << foamSeconds
+        << " s" << others.c_str() << ")";
     if (nMoved)
     {
         Info<< " (" << nMoved << " just outside the walls placed in the"
