@@ -225,7 +225,7 @@ void Foam::sphH5PartWriter::writeXdmf
         os.precision(17);
         os  << "<?xml version=\"1.0\" ?>\n"
             << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-            << "<Xdmf Version=\"3.0\">\n <Domain>\n"
+            << "<Xdmf Version=\"2.0\">\n <Domain>\n"
             << "  <Grid Name=\"sphFoam\" GridType=\"Collection\""
             << " CollectionType=\"Temporal\">\n";
         for (const auto& s : steps)
@@ -241,11 +241,16 @@ void Foam::sphH5PartWriter::writeXdmf
             os  << "   <Grid Name=\"" << s.file << "\" GridType=\"Uniform\">\n"
                 << "    <Time Value=\"" << s.time << "\"/>\n"
                 << "    <Topology TopologyType=\"Polyvertex\""
-                << " NumberOfElements=\"" << s.n << "\"/>\n"
+                << " NumberOfElements=\"" << s.n << "\""
+                << " NodesPerElement=\"1\"/>\n"
                 << "    <Geometry GeometryType=\"X_Y_Z\">\n";
             item("x", "Float"); item("y", "Float"); item("z", "Float");
             os  << "    </Geometry>\n";
-            for (const char* name : {"p", "rho", "mass", "id", "type"})
+            for
+            (
+                const char* name
+              : {"p", "rho", "mass", "Ux", "Uy", "Uz", "id", "type"}
+            )
             {
                 const bool integer =
                     std::string(name) == "id" || std::string(name) == "type";
@@ -254,12 +259,7 @@ void Foam::sphH5PartWriter::writeXdmf
                 item(name, integer ? "Int" : "Float");
                 os  << "    </Attribute>\n";
             }
-            os  << "    <Attribute Name=\"U\" AttributeType=\"Vector\""
-                << " Center=\"Node\">\n"
-                << "     <DataItem ItemType=\"Function\" Function=\"JOIN($0,"
-                << " $1, $2)\" Dimensions=\"" << s.n << " 3\">\n";
-            item("Ux", "Float"); item("Uy", "Float"); item("Uz", "Float");
-            os  << "     </DataItem>\n    </Attribute>\n   </Grid>\n";
+            os  << "   </Grid>\n";
         }
         os  << "  </Grid>\n </Domain>\n</Xdmf>\n";
         if (!os)

@@ -285,13 +285,33 @@ void Foam::sphSolver::seed
         fluid.id[i] = i;
     }
 
+    // Boundary particles under water start hydrostatic; dry ones (no fluid
+    // particle within the kernel support) at rho0, so that a wall or a dry
+    // bed the water runs onto does not push with a pressure of its own
+    const scalar support = 2*params_.h(nDims);
+    sphParticles probe;
+    probe.setSize(fluid.size());
+    probe.r = fluid.r;
+    cellLinkedList fluidCells(S.latticeBox(), support);
+    fluidCells.build(probe);
+
     boundary.setSize(S.boundaryPoints.size());
     forAll(S.boundaryPoints, i)
     {
-        boundary.r[i] = S.boundaryPoints[i];
+        const point& rb = S.boundaryPoints[i];
+        bool wet = false;
+        fluidCells.forNeighbours
+        (
+            fluidCells.cellIndex(rb),
+            [&](const label j)
+            {
+                wet = wet || magSqr(probe.r[j] - rb) < sqr(support);
+            }
+        );
+        boundary.r[i] = rb;
         boundary.u[i] = Zero;
         boundary.uPrev[i] = Zero;
-        boundary.rho[i] = max(hydrostatic(boundary.r[i]), rho0);
+        boundary.rho[i] = wet ? max(hydrostatic(rb), rho0) : rho0;
         boundary.rhoPrev[i] = boundary.rho[i];
         boundary.m[i] = mass;
         boundary.id[i] = i;
