@@ -49,8 +49,6 @@ public:
     //- The given formats, with series started afresh (a converter)
     sphOutputFormats(const Time& time, const wordList& formats);
 
-    bool any() const { return vtk_ || hdf5_; }
-
 private:
 
     void select(const wordList& formats, const dictionary* dict);

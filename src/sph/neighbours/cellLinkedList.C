@@ -22,20 +22,6 @@ Foam::cellLinkedList::cellLinkedList
 }
 
 
-bool Foam::cellLinkedList::inside(const point& p) const
-{
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        const scalar s = (p[d] - origin_[d])/cellSize_;
-        if (!(s >= 0) || (n_[d] > 1 && s >= n_[d]) || (n_[d] == 1 && s > 1))
-        {
-            return false;
-        }
-    }
-    return true;
-}
-
-
 void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
 {
     const label n = particles.size();

@@ -52,9 +52,6 @@ public:
         const labelVector& nCells() const { return n_; }
         const labelList& cellStart() const { return cellStart_; }
 
-        //- Whether point p lies inside the grid
-        bool inside(const point& p) const;
-
         //- Cell holding p (p must be inside)
         inline label cellIndex(const point& p) const
         {

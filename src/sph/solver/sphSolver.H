@@ -99,11 +99,6 @@ public:
 
     // Member Functions
 
-        const sphSystem& system() const { return system_(); }
-
-        //- The lattice voxels inside the mesh
-        const sphDomainMask& domainMask() const { return seeding_->mask; }
-
         //- Run to endTime (or maxSteps steps, if >= 0)
         void run(const label maxSteps = -1);
 

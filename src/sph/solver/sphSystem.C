@@ -155,20 +155,3 @@ void Foam::sphSystem::removeFluid(const labelUList& lost)
     }
     fluid.reorder(newToOld);
 }
-
-
-Foam::scalar Foam::sphSystem::fluidMass() const
-{
-    return sum(fluid.m);
-}
-
-
-Foam::vector Foam::sphSystem::fluidMomentum() const
-{
-    vector mom(Zero);
-    forAll(fluid.m, i)
-    {
-        mom += fluid.m[i]*fluid.u[i];
-    }
-    return mom;
-}

@@ -120,12 +120,6 @@ public:
 
         //- Remove fluid particles (sorted indices)
         void removeFluid(const labelUList& lost);
-
-        //- Total mass of the fluid
-        scalar fluidMass() const;
-
-        //- Total momentum of the fluid
-        vector fluidMomentum() const;
 };
 
 } // End namespace Foam
