@@ -93,3 +93,34 @@ else
     fail "lobovskyDamBreak Allrun at dx = 10 mm" \
         "$(tail -n 5 "$case"/log.* | tail -n 8)"
 fi
+
+# A 3D case it has not seen: the small 3D dam break with both solvers
+case3D="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
+    compare3D)" || exit 1
+cat >> "$case3D/system/controlDict" <<'DICT'
+
+libs ("libsphFunctionObjects.so");
+
+functions
+{
+    gaugesSPH { type sphInterfaceHeight; locations ((0.05 0 0.06) (0.2 0 0.03)
+        (0.25 0 0.09)); writeControl timeStep; writeInterval 5; }
+    gaugesVOF { $gaugesSPH; type interfaceHeight; writeInterval 1; }
+    sensorsSPH { type sphProbes; fields (p); probeLocations ((0.3 0.01 0.06));
+        writeControl timeStep; writeInterval 5; }
+    sensorsVOF { type probes; fields (p); probeLocations ((0.29999 0.01 0.06));
+        writeControl timeStep; writeInterval 1; }
+    frontSPH { type sphSurgeFront; writeControl timeStep; writeInterval 5; }
+    frontVOF { type surgeFront; writeControl timeStep; writeInterval 1; }
+}
+DICT
+if runSolver "$case3D" && interFoam -case "$case3D" > "$case3D/log.interFoam" 2>&1 \
+   && sphVofCompare -case "$case3D" -out "$case3D/comparison" -H 0.1 \
+        -front0 0.1 -times 0.06 > "$case3D/log.sphVofCompare" 2>&1 \
+   && [ -s "$case3D/comparison/freeSurface_0.06.png" ] \
+   && grep -q "^gauges,2,rms_sv," "$case3D/comparison/summary.csv"
+then
+    pass "sphVofCompare on a 3D case: 3 gauges, a probe, the front, a picture"
+else
+    fail "sphVofCompare on a 3D case" "$(tail -n 3 "$case3D"/log.* | tail -n 6)"
+fi
