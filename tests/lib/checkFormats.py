@@ -37,6 +37,9 @@ if a.killed:
                 bad.append("%s (%s)" % (name, err))
     report("HDF5 file of a killed run: all %d steps readable" % n,
            n >= 5 and not bad, "%d steps, unreadable: %s" % (n, bad))
+    log = open(os.path.join(a.case, "log.sphFoam")).read()
+    report("the killed run stopped before its end", "End" not in log.split(),
+           "the run finished before it was killed")
     xmf = ET.parse(os.path.join(a.case, "sphFoam.xmf"))
     grids = xmf.getroot().findall(".//Grid[@GridType='Uniform']")
     report("XDMF of a killed run is complete XML listing %d steps"

@@ -40,15 +40,16 @@ else
     fail "formats restart: second half" "$(tail -n 3 "$restarted/log.sphFoam")"
 fi
 
-# Killed mid-way: every step in the HDF5 file before the kill is readable
+# Killed mid-way (with SIGKILL, between two writes: the file is closed
+# between writes, so every step written before the kill stays readable)
 killed="$(makeCase formatsKilled 5)" || exit 1
-setEntry "$killed" system/controlDict writeInterval 0.005
+setEntry "$killed" system/controlDict writeInterval 0.02
 sphFoam -case "$killed" > "$killed/log.sphFoam" 2>&1 &
 pid=$!
-for i in $(seq 1 600)
+for i in $(seq 1 3000)
 do
-    [ "$(grep -c '^Writing sphCloud' "$killed/log.sphFoam")" -ge 6 ] && break
-    sleep 0.1
+    [ "$(grep -c '^Writing sphCloud' "$killed/log.sphFoam")" -ge 5 ] && break
+    sleep 0.02
 done
 kill -9 $pid 2> /dev/null
 wait $pid 2> /dev/null
