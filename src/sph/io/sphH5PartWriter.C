@@ -1,10 +1,9 @@
 #include "sphH5PartWriter.H"
+#include "atomicTextFile.H"
 
 #include <hdf5.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <sys/stat.h>
 
@@ -219,10 +218,8 @@ void Foam::sphH5PartWriter::writeXdmf
     const std::vector<sphSeriesEntry>& steps
 )
 {
-    const std::string tmp = xmfPath + ".tmp";
+    writeAtomically(xmfPath, [&](std::ostream& os)
     {
-        std::ofstream os(tmp);
-        os.precision(17);
         os  << "<?xml version=\"1.0\" ?>\n"
             << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
             << "<Xdmf Version=\"2.0\">\n <Domain>\n"
@@ -262,13 +259,5 @@ void Foam::sphH5PartWriter::writeXdmf
             os  << "   </Grid>\n";
         }
         os  << "  </Grid>\n </Domain>\n</Xdmf>\n";
-        if (!os)
-        {
-            throw std::runtime_error("cannot write " + tmp);
-        }
-    }
-    if (std::rename(tmp.c_str(), xmfPath.c_str()) != 0)
-    {
-        throw std::runtime_error("cannot rename " + tmp + " to " + xmfPath);
-    }
+    });
 }

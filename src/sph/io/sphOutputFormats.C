@@ -3,18 +3,12 @@
 #include "sphH5PartWriter.H"
 #include "OSspecific.H"
 #include "StringStream.H"
-#include <chrono>
+#include "clockTime.H"
 
 const Foam::wordList Foam::sphOutputFormats::names({"foam", "vtk", "hdf5"});
 
 namespace
 {
-
-double wallSeconds()
-{
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
 
 Foam::sphParticleArrays arrays(const Foam::sphParticles& s, const int type)
 {
@@ -131,7 +125,7 @@ Foam::string Foam::sphOutputFormats::write
     {
         if (vtk_)
         {
-            const double start = wallSeconds();
+            const clockTime timer;
             const fileName dir(time_.path()/"VTK");
             mkDir(dir);
             const word name("sphFoam_" + time_.timeName() + ".vtp");
@@ -142,11 +136,11 @@ Foam::string Foam::sphOutputFormats::write
             }
             vtkSeries_.push_back({t, name, std::size_t(fluid.size())});
             sphVTKWriter::writePvd(dir/"sphFoam.pvd", vtkSeries_);
-            timing << ", vtk " << wallSeconds() - start << " s";
+            timing << ", vtk " << timer.elapsedTime() << " s";
         }
         if (hdf5_)
         {
-            const double start = wallSeconds();
+            const clockTime timer;
             h5Steps_.push_back
             (
                 sphH5PartWriter::appendStep
@@ -160,7 +154,7 @@ Foam::string Foam::sphOutputFormats::write
             (
                 time_.path()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
             );
-            timing << ", hdf5 " << wallSeconds() - start << " s";
+            timing << ", hdf5 " << timer.elapsedTime() << " s";
         }
     }
     catch (const std::exception& err)

@@ -1,4 +1,5 @@
 #include "sphVTKWriter.H"
+#include "atomicTextFile.H"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -112,11 +113,8 @@ void Foam::sphVTKWriter::writePvd
     const std::vector<sphSeriesEntry>& entries
 )
 {
-    // Write beside, then rename: a killed run never leaves half a file
-    const std::string tmp = path + ".tmp";
+    writeAtomically(path, [&](std::ostream& os)
     {
-        std::ofstream os(tmp);
-        os.precision(17);
         os  << "<?xml version=\"1.0\"?>\n"
             << "<VTKFile type=\"Collection\" version=\"0.1\">\n"
             << "  <Collection>\n";
@@ -126,15 +124,7 @@ void Foam::sphVTKWriter::writePvd
                 << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
         }
         os  << "  </Collection>\n</VTKFile>\n";
-        if (!os)
-        {
-            throw std::runtime_error("cannot write " + tmp);
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    {
-        throw std::runtime_error("cannot rename " + tmp + " to " + path);
-    }
+    });
 }
 
 

@@ -62,11 +62,12 @@ void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
 
     if (!sorted)
     {
+        const labelList oldCell(cell);
         particles.reorder(newToOld);
         #pragma omp parallel for schedule(static)
         for (label i = 0; i < n; ++i)
         {
-            cell[i] = cellIndex(particles.r[i]);
+            cell[i] = oldCell[newToOld[i]];
         }
     }
 }

@@ -3,8 +3,7 @@
 #include "uniformDimensionedFields.H"
 #include "volFields.H"
 #include "IFstream.H"
-#include <chrono>
-#include <ctime>
+#include "cpuTime.H"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -12,17 +11,6 @@
 
 namespace
 {
-
-double wallSeconds()
-{
-    using namespace std::chrono;
-    return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-double cpuSeconds()
-{
-    return double(std::clock())/CLOCKS_PER_SEC;
-}
 
 //- Peak resident memory of this process in bytes (0 if unknown)
 double peakMemory()
@@ -484,7 +472,7 @@ void Foam::sphSolver::write()
 {
     const sphSystem& s = system_();
 
-    const double start = wallSeconds();
+    const clockTime timer;
     const label nMoved =
         sphStateIO::writeCloud(mesh_, search_, cloudName_, s.fluid);
     sphStateIO::writeBoundary(mesh_, s.boundary);
@@ -500,7 +488,7 @@ void Foam::sphSolver::write()
     state.add("nLost", nLost_);
     state.add("nBoundary", s.boundary.size());
     sphStateIO::writeState(mesh_, state);
-    const double foamSeconds = wallSeconds() - start;
+    const double foamSeconds = timer.elapsedTime();
     const string others = formats_.write(s.fluid, s.boundary);
 
     Info<< "Writing " << cloudName_ << " at time " << runTime_.timeName()
@@ -543,8 +531,8 @@ void Foam::sphSolver::run(const label maxSteps)
 
     Info<< "Starting time loop" << nl << endl;
 
-    const double wall0 = wallSeconds();
-    const double cpu0 = cpuSeconds();
+    const clockTime loopClock;
+    const cpuTime loopCpu;
 
     while (runTime_.run() && (maxSteps < 0 || stepsThisRun_ < maxSteps))
     {
@@ -612,8 +600,8 @@ void Foam::sphSolver::run(const label maxSteps)
         }
     }
 
-    loopSeconds_ += wallSeconds() - wall0;
-    loopCpuSeconds_ += cpuSeconds() - cpu0;
+    loopSeconds_ += loopClock.elapsedTime();
+    loopCpuSeconds_ += loopCpu.elapsedCpuTime();
 }
 
 
