@@ -14,7 +14,10 @@ Description
 
     Gather form: each particle sums over its own neighbours and writes only
     its own rates, so the loop needs no atomics and gives the same bits for
-    any number of OpenMP threads.
+    any number of OpenMP threads. The neighbours come in blocks of
+    sphPairArrays::lanes consecutive particles, one SIMD lane each (the
+    support and the block's end are a mask, not a branch); each lane keeps
+    its own partial sums, added in lane order per particle.
 
 \*---------------------------------------------------------------------------*/
 
@@ -23,6 +26,7 @@ Description
 
 #include "sphSystem.H"
 #include "sphPairWalk.H"
+#include "sphPairArrays.H"
 #include <type_traits>
 
 namespace Foam
@@ -45,6 +49,189 @@ template<class Diffusion>
 struct hasDiffusion : std::true_type {};
 template<>
 struct hasDiffusion<sphPair::noDiffusion> : std::false_type {};
+
+
+//- What the pair loop reads of particle i
+struct pairParticle
+{
+    point r;
+    vector u;
+    scalar rho, p, pOverRho2, c, invBp;
+    tensor Linv;
+    symmTensor tauOverRho2;
+};
+
+
+//- Partial sums of particle i, one per lane
+template<label L>
+struct laneSums
+{
+    scalar ax[L] = {}, ay[L] = {}, az[L] = {};
+    scalar sx[L] = {}, sy[L] = {}, sz[L] = {};
+    scalar drho[L] = {}, diag[L] = {}, maxMu[L] = {};
+};
+
+
+//- The pairs of particle I with the block j0 .. j0 + L - 1 of P: the
+//  neighbours before jEnd within the support; any other lane adds zero
+//  (its mass masked). Fluid pairs (FluidPair) add density diffusion, XSPH
+//  and the SPS stress; boundary particles are at rest in the momentum
+//  equation and move with uRho in continuity.
+template
+<
+    class Kernel,
+    class Pressure,
+    bool Xsph,
+    bool Corrected,
+    bool FluidPair,
+    class Viscosity,
+    class Diffusion,
+    label L
+>
+inline void addBlock
+(
+    const Kernel& K,
+    const Viscosity& visc,
+    const Diffusion& diff,
+    const pairParticle& I,
+    const sphPairArrays& P,
+    const label j0,
+    const label jEnd,
+    const scalar supp2,
+    const scalar tiny2,
+    laneSums<L>& S
+)
+{
+    constexpr bool vectorVisc = hasVectorViscosity<Viscosity>::value;
+    constexpr bool diffusion = hasDiffusion<Diffusion>::value;
+    constexpr bool sps = hasSpsStress<Viscosity>::value;
+
+    const scalar* __restrict__ x = P.x.cdata();
+    const scalar* __restrict__ y = P.y.cdata();
+    const scalar* __restrict__ z = P.z.cdata();
+    const scalar* __restrict__ ux = P.ux.cdata();
+    const scalar* __restrict__ uy = P.uy.cdata();
+    const scalar* __restrict__ uz = P.uz.cdata();
+    const scalar* __restrict__ vx = P.uRhoX();
+    const scalar* __restrict__ vy = P.uRhoY();
+    const scalar* __restrict__ vz = P.uRhoZ();
+    const scalar* __restrict__ rhoP = P.rho.cdata();
+    const scalar* __restrict__ pP = P.p.cdata();
+    const scalar* __restrict__ prP = P.pOverRho2.cdata();
+    const scalar* __restrict__ cP = P.c.cdata();
+    const scalar* __restrict__ mP = P.m.cdata();
+    const scalar* __restrict__ tXX = sps ? P.tau[0].cdata() : nullptr;
+    const scalar* __restrict__ tXY = sps ? P.tau[1].cdata() : nullptr;
+    const scalar* __restrict__ tXZ = sps ? P.tau[2].cdata() : nullptr;
+    const scalar* __restrict__ tYY = sps ? P.tau[3].cdata() : nullptr;
+    const scalar* __restrict__ tYZ = sps ? P.tau[4].cdata() : nullptr;
+    const scalar* __restrict__ tZZ = sps ? P.tau[5].cdata() : nullptr;
+
+    const scalar xi = I.r.x(), yi = I.r.y(), zi = I.r.z();
+    const scalar uix = I.u.x(), uiy = I.u.y(), uiz = I.u.z();
+    const scalar rhoi = I.rho, pi = I.p, pri = I.pOverRho2, ci = I.c;
+    const scalar invBpi = I.invBp;
+    const tensor& Li = I.Linv;
+    const scalar Lxx = Li.xx(), Lxy = Li.xy(), Lxz = Li.xz();
+    const scalar Lyx = Li.yx(), Lyy = Li.yy(), Lyz = Li.yz();
+    const scalar Lzx = Li.zx(), Lzy = Li.zy(), Lzz = Li.zz();
+    const symmTensor& Ti = I.tauOverRho2;
+    const scalar Tixx = Ti.xx(), Tixy = Ti.xy(), Tixz = Ti.xz();
+    const scalar Tiyy = Ti.yy(), Tiyz = Ti.yz(), Tizz = Ti.zz();
+
+    scalar* __restrict__ ax = S.ax;
+    scalar* __restrict__ ay = S.ay;
+    scalar* __restrict__ az = S.az;
+    scalar* __restrict__ sx = S.sx;
+    scalar* __restrict__ sy = S.sy;
+    scalar* __restrict__ sz = S.sz;
+    scalar* __restrict__ drho = S.drho;
+    scalar* __restrict__ diag = S.diag;
+    scalar* __restrict__ maxMu = S.maxMu;
+
+    // Components as plain scalars: the compiler vectorises this loop only
+    // without OpenFOAM's vector objects in it
+    #pragma omp simd
+    for (label l = 0; l < L; ++l)
+    {
+        const label j = j0 + l;
+        const scalar dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+        const scalar r2 = dx*dx + dy*dy + dz*dz;
+        const bool in = (j < jEnd) & (r2 < supp2) & (r2 > tiny2);
+        const scalar mj = in ? mP[j] : 0;
+        const scalar rhoj = rhoP[j];
+        const scalar r = std::sqrt(r2);
+        const scalar fac = K.gradFactor(r);
+
+        // v_ij; for a boundary particle v_j = 0, and uRho in continuity
+        const scalar uijx = FluidPair ? uix - ux[j] : uix;
+        const scalar uijy = FluidPair ? uiy - uy[j] : uiy;
+        const scalar uijz = FluidPair ? uiz - uz[j] : uiz;
+        const scalar wx = FluidPair ? uijx : uix - vx[j];
+        const scalar wy = FluidPair ? uijy : uiy - vy[j];
+        const scalar wz = FluidPair ? uijz : uiz - vz[j];
+        const scalar vr = uijx*dx + uijy*dy + uijz*dz;
+
+        scalar mu = 0;
+        const scalar term =
+            Pressure::term(pi, pP[j], pri, prP[j], rhoi, rhoj)
+          + visc.scalarTerm(vr, r2, ci, cP[j], rhoi, rhoj, mu);
+        maxMu[l] = (in & (mu > maxMu[l])) ? mu : maxMu[l];
+
+        // grad_i W_ij: fac d, or L_i . (fac d) corrected
+        scalar gx = fac*dx, gy = fac*dy, gz = fac*dz;
+        if constexpr (Corrected)
+        {
+            const scalar cx = Lxx*gx + Lxy*gy + Lxz*gz;
+            const scalar cy = Lyx*gx + Lyy*gy + Lyz*gz;
+            const scalar cz = Lzx*gx + Lzy*gy + Lzz*gz;
+            gx = cx;
+            gy = cy;
+            gz = cz;
+        }
+        const scalar dDotGradW = dx*gx + dy*gy + dz*gz;
+
+        scalar dr = mj*(wx*gx + wy*gy + wz*gz);
+        const scalar mt = mj*term;
+        scalar accx = -mt*gx, accy = -mt*gy, accz = -mt*gz;
+        if constexpr (FluidPair && diffusion)
+        {
+            const scalar w = diff.weight(dDotGradW, r2, mj, rhoj);
+            dr += w*diff.difference(rhoi, rhoj, dx, dy, dz, invBpi);
+            diag[l] += w;
+        }
+        if constexpr (vectorVisc)
+        {
+            const scalar f =
+                visc.velocityFactor(dDotGradW, r2, rhoi, rhoj, mj);
+            accx += f*uijx;
+            accy += f*uijy;
+            accz += f*uijz;
+        }
+        if constexpr (FluidPair && sps)
+        {
+            // m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W
+            const scalar txx = Tixx + tXX[j], txy = Tixy + tXY[j];
+            const scalar txz = Tixz + tXZ[j], tyy = Tiyy + tYY[j];
+            const scalar tyz = Tiyz + tYZ[j], tzz = Tizz + tZZ[j];
+            accx += mj*(txx*gx + txy*gy + txz*gz);
+            accy += mj*(txy*gx + tyy*gy + tyz*gz);
+            accz += mj*(txz*gx + tyz*gy + tzz*gz);
+        }
+        ax[l] += accx;
+        ay[l] += accy;
+        az[l] += accz;
+        drho[l] += dr;
+
+        if constexpr (FluidPair && Xsph)
+        {
+            const scalar wk = 2*mj/(rhoi + rhoj)*K.value(r);
+            sx[l] -= wk*uijx;
+            sy[l] -= wk*uijy;
+            sz[l] -= wk*uijz;
+        }
+    }
+}
 
 
 template
@@ -76,26 +263,9 @@ void fluidRates
     const vector g = s.g;
 
     const sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
     const label nF = F.size();
-
-    const vector* __restrict__ rF = F.r.cdata();
-    const vector* __restrict__ uF = F.u.cdata();
-    const scalar* __restrict__ rhoF = F.rho.cdata();
-    const scalar* __restrict__ pF = F.p.cdata();
-    const scalar* __restrict__ prF = F.pOverRho2.cdata();
-    const scalar* __restrict__ cF = F.c.cdata();
-    const scalar* __restrict__ mF = F.m.cdata();
-
-    const vector* __restrict__ rB = B.r.cdata();
-    // Zero for dynamic boundaries; mdbc mirrors the fluid's normal velocity
-    // (continuity only: for the viscous terms the wall is at rest)
-    const vector* __restrict__ uB = B.u.cdata();
-    const scalar* __restrict__ rhoB = B.rho.cdata();
-    const scalar* __restrict__ pB = B.p.cdata();
-    const scalar* __restrict__ prB = B.pOverRho2.cdata();
-    const scalar* __restrict__ cB = B.c.cdata();
-    const scalar* __restrict__ mB = B.m.cdata();
+    const sphPairArrays& PF = rates.fluidArrays;
+    const sphPairArrays& PB = rates.boundaryArrays;
 
     const scalar* __restrict__ invBp = diffusion ? s.invBp.cdata() : nullptr;
     const tensor* __restrict__ Linv = Corrected ? s.Linv.cdata() : nullptr;
@@ -114,6 +284,7 @@ void fluidRates
         rates.diffusionDiagonal.clear();
     }
 
+    constexpr label L = sphPairArrays::lanes;
     scalar dtForce = GREAT;
     scalar dtViscous = GREAT;
 
@@ -121,136 +292,64 @@ void fluidRates
         reduction(min:dtForce) reduction(min:dtViscous)
     for (label i = 0; i < nF; ++i)
     {
-        const point ri = rF[i];
-        const vector ui = uF[i];
-        const scalar rhoi = rhoF[i];
-        const scalar pi = pF[i];
-        const scalar pri = prF[i];
-        const scalar ci = cF[i];
+        const point ri = F.r[i];
+        const vector ui = F.u[i];
+        const scalar rhoi = F.rho[i];
+        const scalar pi = F.p[i];
+        const scalar pri = F.pOverRho2[i];
+        const scalar ci = F.c[i];
         const scalar invBpi = diffusion ? invBp[i] : 0;
         const tensor Li = Corrected ? Linv[i] : tensor::I;
         const symmTensor taui = sps ? tau[i] : symmTensor::zero;
 
-        vector acc(Zero);
-        vector xsph(Zero);
-        scalar drho = 0;
-        scalar diag = 0;
-        scalar maxMu = 0;
-
-        // The terms of a pair with neighbour j (velocity uj; in the
-        // continuity equation ujRho, which differs from uj only for mdbc
-        // wall particles); returns r
-        auto pair = [&]
-        (
-            const vector& d, const scalar r2, const vector& uj,
-            const vector& ujRho, const scalar rhoj, const scalar pj,
-            const scalar prj, const scalar cj, const scalar mj,
-            const symmTensor& tauj, auto isFluid
-        )
-        {
-            const scalar r = std::sqrt(r2);
-            const scalar fac = K.gradFactor(r);
-            const vector uij = ui - uj;
-            const scalar vr = uij & d;
-            // Zero but for mdbc wall particles, so that every other pair
-            // gives the same bits as v_ij alone
-            const vector duRho = uj - ujRho;
-
-            const scalar term =
-                Pressure::term(pi, pj, pri, prj, rhoi, rhoj)
-              + visc.scalarTerm(vr, r2, ci, cj, rhoi, rhoj, maxMu);
-
-            if (Corrected)
-            {
-                const vector gradW = Li & (fac*d);
-                drho += mj*((uij & gradW) + (duRho & gradW));
-                acc -= (mj*term)*gradW;
-                if (decltype(isFluid)::value && diffusion)
-                {
-                    const scalar w = diff.weight(d & gradW, r2, mj, rhoj);
-                    drho += w*diff.difference(rhoi, rhoj, d, invBpi);
-                    diag += w;
-                }
-                if (vectorVisc)
-                {
-                    acc += visc.vectorTerm(uij, d & gradW, r2, rhoi, rhoj, mj);
-                }
-                if (sps)
-                {
-                    acc += mj*((taui + tauj) & gradW);
-                }
-            }
-            else
-            {
-                drho += mj*(vr + (duRho & d))*fac;
-                acc -= (mj*term*fac)*d;
-                if (decltype(isFluid)::value && diffusion)
-                {
-                    const scalar w = diff.weight(fac*r2, r2, mj, rhoj);
-                    drho += w*diff.difference(rhoi, rhoj, d, invBpi);
-                    diag += w;
-                }
-                if (vectorVisc)
-                {
-                    acc += visc.vectorTerm(uij, fac*r2, r2, rhoi, rhoj, mj);
-                }
-                if (sps)
-                {
-                    acc += (mj*fac)*((taui + tauj) & d);
-                }
-            }
-            return r;
-        };
+        const pairParticle I{ri, ui, rhoi, pi, pri, ci, invBpi, Li, taui};
+        laneSums<L> S;
 
         const label celli = F.cell[i];
-
-        forPairsWithin
+        forBlocksAround<L>
         (
-            s.fluidCells, celli, ri, rF, supp2,
-            [&](const label j, const vector& d, const scalar r2)
+            s.fluidCells, celli,
+            [&](const label j0, const label jEnd)
             {
-                if (r2 > tiny2)
-                {
-                    const scalar r = pair
-                    (
-                        d, r2, uF[j], uF[j], rhoF[j], pF[j], prF[j], cF[j],
-                        mF[j],
-                        sps ? tau[j] : symmTensor::zero, std::true_type()
-                    );
-                    if (Xsph)
-                    {
-                        xsph +=
-                            (2*mF[j]/(rhoi + rhoF[j])*K.value(r))
-                           *(uF[j] - ui);
-                    }
-                }
+                addBlock<Kernel, Pressure, Xsph, Corrected, true>
+                (
+                    K, visc, diff, I, PF, j0, jEnd, supp2, tiny2, S
+                );
+            }
+        );
+        forBlocksAround<L>
+        (
+            s.boundaryCells, celli,
+            [&](const label j0, const label jEnd)
+            {
+                addBlock<Kernel, Pressure, Xsph, Corrected, false>
+                (
+                    K, visc, diff, I, PB, j0, jEnd, supp2, tiny2, S
+                );
             }
         );
 
-        forPairsWithin
-        (
-            s.boundaryCells, celli, ri, rB, supp2,
-            [&](const label j, const vector& d, const scalar r2)
-            {
-                if (r2 > tiny2)
-                {
-                    pair
-                    (
-                        d, r2, Zero, uB[j], rhoB[j], pB[j], prB[j], cB[j],
-                        mB[j],
-                        symmTensor::zero, std::false_type()
-                    );
-                }
-            }
-        );
+        vector acc(Zero);
+        vector xsph(Zero);
+        scalar drhoi = 0;
+        scalar diagi = 0;
+        scalar maxMui = 0;
+        for (label l = 0; l < L; ++l)
+        {
+            acc += vector(S.ax[l], S.ay[l], S.az[l]);
+            xsph += vector(S.sx[l], S.sy[l], S.sz[l]);
+            drhoi += S.drho[l];
+            diagi += S.diag[l];
+            maxMui = max(maxMui, S.maxMu[l]);
+        }
 
         const vector a = acc + g;
         rates.dudt[i] = a;
         rates.drdt[i] = Xsph ? ui + eps*xsph : ui;
-        rates.drhodtFluid[i] = drho;
+        rates.drhodtFluid[i] = drhoi;
         if (diffusion)
         {
-            rates.diffusionDiagonal[i] = diag;
+            rates.diffusionDiagonal[i] = diagi;
         }
 
         const scalar magA = mag(a);
@@ -258,7 +357,7 @@ void fluidRates
         {
             dtForce = min(dtForce, std::sqrt(h/magA));
         }
-        dtViscous = min(dtViscous, h/(ci + maxMu));
+        dtViscous = min(dtViscous, h/(ci + maxMui));
     }
 
     rates.dtForce = dtForce;

@@ -63,7 +63,10 @@ void withDiffusion
             sphPair::fourtakasDiffusion diff;
             diff.coef = coef;
             diff.eta2 = eta2;
-            diff.rho0g = s.eos.rho0()*s.g;
+            const vector rho0g = s.eos.rho0()*s.g;
+            diff.rho0gx = rho0g.x();
+            diff.rho0gy = rho0g.y();
+            diff.rho0gz = rho0g.z();
             diff.setSeries(s.params.gamma);
             withSwitches<Kernel, Pressure>(s, K, visc, diff, rates);
             break;
@@ -88,6 +91,7 @@ void withViscosity(const sphSystem& s, const Kernel& K, sphRates& rates)
     if (model.type == viscosityModel::model::laminar && model.sps)
     {
         sphSpsStress::update(s, rates.spsStress);
+        rates.fluidArrays.setStress(rates.spsStress);
         const sphPair::laminarSpsViscosity visc
         {
             {4*model.nu, s.h, eta2}, rates.spsStress.cdata()
@@ -141,6 +145,8 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
 
 void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
 {
+    rates.fluidArrays.set(s.fluid, true, s.eos.rho0());
+    rates.boundaryArrays.set(s.boundary, false, s.eos.rho0());
     withKernel
     (
         s.kernel(),

@@ -17,6 +17,7 @@ Description
 #include "vectorField.H"
 #include "scalarField.H"
 #include "symmTensorField.H"
+#include "sphPairArrays.H"
 
 namespace Foam
 {
@@ -40,6 +41,10 @@ public:
     scalar dtViscous;
     //- Workspace: tau_i/rho_i^2 of the SPS closure (sps on only)
     symmTensorField spsStress;
+    //- Workspace: the fluid's and the boundary's state as the pair loop
+    //  reads it (filled by sphInteraction::computeRates)
+    sphPairArrays fluidArrays;
+    sphPairArrays boundaryArrays;
 
     void setSize(const label nFluid, const label nBoundary)
     {

@@ -72,9 +72,14 @@ public:
         //  reordered unless sort is false (then they must already be sorted)
         void build(sphParticles& particles, const bool sort = true);
 
-        //- Visit every particle index j in the cells around celli
+        //- Visit the particles of the cells around celli as contiguous
+        //  index ranges, visit(jBegin, jEnd): one per row of cells
         template<class Visitor>
-        inline void forNeighbours(const label celli, Visitor&& visit) const
+        inline void forNeighbourRanges
+        (
+            const label celli,
+            Visitor&& visit
+        ) const
         {
             const label nx = n_.x(), ny = n_.y(), nz = n_.z();
             const label cx = celli % nx;
@@ -92,13 +97,26 @@ public:
                 for (label y = y0; y <= y1; ++y)
                 {
                     const label row = nx*(y + ny*z);
-                    const label jEnd = start[row + x1 + 1];
-                    for (label j = start[row + x0]; j < jEnd; ++j)
+                    visit(start[row + x0], start[row + x1 + 1]);
+                }
+            }
+        }
+
+        //- Visit every particle index j in the cells around celli
+        template<class Visitor>
+        inline void forNeighbours(const label celli, Visitor&& visit) const
+        {
+            forNeighbourRanges
+            (
+                celli,
+                [&](const label jBegin, const label jEnd)
+                {
+                    for (label j = jBegin; j < jEnd; ++j)
                     {
                         visit(j);
                     }
                 }
-            }
+            );
         }
 
         //- Bytes held by the grid

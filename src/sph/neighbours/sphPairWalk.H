@@ -11,6 +11,11 @@ Description
     The visiting order is the particle order, fixed by the sort, so sums
     do not depend on the number of threads.
 
+    forBlocksAround(cells, celli, visit): the same neighbours in blocks of
+    Lanes consecutive indices, visit(j0, jEnd) for the block j0 to
+    j0 + Lanes - 1 of a range that ends before jEnd (the vectorised pair
+    loop tests the support and jEnd per lane).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef sphPairWalk_H
@@ -42,6 +47,28 @@ inline void forPairsWithin
             if (r2 < supp2)
             {
                 visit(j, d, r2);
+            }
+        }
+    );
+}
+
+
+template<Foam::label Lanes, class Visitor>
+inline void forBlocksAround
+(
+    const cellLinkedList& cells,
+    const label celli,
+    Visitor&& visit
+)
+{
+    cells.forNeighbourRanges
+    (
+        celli,
+        [&](const label jBegin, const label jEnd)
+        {
+            for (label j0 = jBegin; j0 < jEnd; j0 += Lanes)
+            {
+                visit(j0, jEnd);
             }
         }
     );

@@ -37,24 +37,28 @@ public:
 
     cubicSpline(const label nDims, const scalar h);
 
+    // Branch-free (selects, not jumps), so that the vectorised pair loop
+    // can take them; zero for q >= 2
+
     inline scalar value(const scalar r) const
     {
         const scalar q = r*invH_;
-        if (q >= 2) return 0;
-        if (q < 1) return aD_*(1 - q*q*(1.5 - 0.75*q));
         const scalar t = 2 - q;
-        return 0.25*aD_*t*t*t;
+        const scalar outer = 0.25*aD_*t*t*t;
+        const scalar inner = aD_*(1 - q*q*(1.5 - 0.75*q));
+        return q < 1 ? inner : (q < 2 ? outer : 0);
     }
 
     //- (dW/dr)/r
     inline scalar gradFactor(const scalar r) const
     {
         const scalar q = r*invH_;
-        if (q >= 2) return 0;
         const scalar invH2 = invH_*invH_;
-        if (q < 1) return aD_*(-3 + 2.25*q)*invH2;
         const scalar t = 2 - q;
-        return -0.75*aD_*t*t/q*invH2;
+        // q >= 1 in the outer branch, so the division is safe where used
+        const scalar outer = -0.75*aD_*t*t/(q < 1 ? 1 : q)*invH2;
+        const scalar inner = aD_*(-3 + 2.25*q)*invH2;
+        return q < 1 ? inner : (q < 2 ? outer : 0);
     }
 };
 

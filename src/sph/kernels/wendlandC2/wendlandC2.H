@@ -36,11 +36,13 @@ public:
 
     wendlandC2(const label nDims, const scalar h);
 
+    // Branch-free, so that the vectorised pair loop can take them: t is
+    // clipped to zero for q >= 2
+
     inline scalar value(const scalar r) const
     {
         const scalar q = r*invH_;
-        if (q >= 2) return 0;
-        const scalar t = 1 - 0.5*q;
+        const scalar t = max(1 - 0.5*q, scalar(0));
         const scalar t2 = t*t;
         return aD_*t2*t2*(2*q + 1);
     }
@@ -49,8 +51,7 @@ public:
     inline scalar gradFactor(const scalar r) const
     {
         const scalar q = r*invH_;
-        if (q >= 2) return 0;
-        const scalar t = 1 - 0.5*q;
+        const scalar t = max(1 - 0.5*q, scalar(0));
         return -5*aD_*t*t*t*invH_*invH_;
     }
 };

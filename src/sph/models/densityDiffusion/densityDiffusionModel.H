@@ -75,7 +75,8 @@ struct noDiffusion
 
     inline scalar difference
     (
-        const scalar, const scalar, const vector&, const scalar
+        const scalar, const scalar, const scalar, const scalar,
+        const scalar, const scalar
     ) const
     {
         return 0;
@@ -101,7 +102,8 @@ struct molteniDiffusion
 
     inline scalar difference
     (
-        const scalar rhoi, const scalar rhoj, const vector&, const scalar
+        const scalar rhoi, const scalar rhoj, const scalar, const scalar,
+        const scalar, const scalar
     ) const
     {
         return rhoj - rhoi;
@@ -114,19 +116,21 @@ struct fourtakasDiffusion
 :
     public molteniDiffusion
 {
-    //- rho0 g
-    vector rho0g;
+    //- rho0 g, by component (plain scalars vectorise in the pair loop)
+    scalar rho0gx, rho0gy, rho0gz;
     //- Series coefficients of (1 + x)^(1/gamma) - 1
     scalar a1, a2, a3, a4, a5;
 
-    //- d = r_i - r_j; invBpi = 1/(B + p_i)
+    //- (dx, dy, dz) = r_i - r_j; invBpi = 1/(B + p_i)
     inline scalar difference
     (
-        const scalar rhoi, const scalar rhoj, const vector& d,
+        const scalar rhoi, const scalar rhoj,
+        const scalar dx, const scalar dy, const scalar dz,
         const scalar invBpi
     ) const
     {
-        const scalar x = -(rho0g & d)*invBpi;
+        const scalar x =
+            -(rho0gx*dx + rho0gy*dy + rho0gz*dz)*invBpi;
         const scalar rhoH = rhoi*(x*(a1 + x*(a2 + x*(a3 + x*(a4 + x*a5)))));
         return rhoj - rhoi - rhoH;
     }

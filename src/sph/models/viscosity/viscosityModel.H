@@ -90,16 +90,20 @@ struct artificialViscosity
     {
         const scalar mu = h*vr/(r2 + eta2);
         maxMu = maxMu > mag(mu) ? maxMu : mag(mu);
-        return vr < 0 ? -alpha*(ci + cj)*mu/(rhoi + rhoj) : 0;
+        // Zero for separating pairs (vr >= 0), without a branch (the pair
+        // loop is vectorised)
+        const scalar muApproach = h*min(vr, scalar(0))/(r2 + eta2);
+        return -alpha*(ci + cj)*muApproach/(rhoi + rhoj);
     }
 
-    inline vector vectorTerm
+    //- Factor of v_ij in the acceleration (none for this model)
+    inline scalar velocityFactor
     (
-        const vector&, const scalar, const scalar, const scalar,
-        const scalar, const scalar
+        const scalar, const scalar, const scalar, const scalar,
+        const scalar
     ) const
     {
-        return Zero;
+        return 0;
     }
 };
 
@@ -123,13 +127,14 @@ struct laminarViscosity
         return 0;
     }
 
-    inline vector vectorTerm
+    //- Factor of v_ij in the acceleration
+    inline scalar velocityFactor
     (
-        const vector& uij, const scalar dDotGradW, const scalar r2,
+        const scalar dDotGradW, const scalar r2,
         const scalar rhoi, const scalar rhoj, const scalar mj
     ) const
     {
-        return (mj*fourNu*dDotGradW/((rhoi + rhoj)*(r2 + eta2)))*uij;
+        return mj*fourNu*dDotGradW/((rhoi + rhoj)*(r2 + eta2));
     }
 };
 

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "sphPairArrays.H"
+
+void Foam::sphPairArrays::set
+(
+    const sphParticles& P,
+    const bool fluid,
+    const scalar rho0
+)
+{
+    const label n = P.size();
+    const label nPad = n + lanes;
+    for
+    (
+        scalarList* a
+      : {&x, &y, &z, &ux, &uy, &uz, &rho, &p, &pOverRho2, &c, &m}
+    )
+    {
+        a->setSize(nPad);
+    }
+    scalarList* uRho[3] = {&ux, &uy, &uz};
+    if (!fluid)
+    {
+        for (label k = 0; k < 3; ++k)
+        {
+            uRhoStore_[k].setSize(nPad);
+            uRho[k] = &uRhoStore_[k];
+        }
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nPad; ++i)
+    {
+        const bool real = i < n;
+        const vector r = real ? P.r[i] : vector::uniform(GREAT);
+        const vector u = real ? P.u[i] : Zero;
+        x[i] = r.x();
+        y[i] = r.y();
+        z[i] = r.z();
+        ux[i] = fluid ? u.x() : 0;
+        uy[i] = fluid ? u.y() : 0;
+        uz[i] = fluid ? u.z() : 0;
+        (*uRho[0])[i] = u.x();
+        (*uRho[1])[i] = u.y();
+        (*uRho[2])[i] = u.z();
+        rho[i] = real ? P.rho[i] : rho0;
+        p[i] = real ? P.p[i] : 0;
+        pOverRho2[i] = real ? P.pOverRho2[i] : 0;
+        c[i] = real ? P.c[i] : 1;
+        m[i] = real ? P.m[i] : 0;
+    }
+
+    for (label k = 0; k < 3; ++k)
+    {
+        uRho_[k] = uRho[k]->cdata();
+    }
+}
+
+
+void Foam::sphPairArrays::setStress(const UList<symmTensor>& tauOverRho2)
+{
+    const label n = tauOverRho2.size();
+    for (label k = 0; k < 6; ++k)
+    {
+        tau[k].setSize(n + lanes);
+    }
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n + lanes; ++i)
+    {
+        const symmTensor t = i < n ? tauOverRho2[i] : symmTensor::zero;
+        for (label k = 0; k < 6; ++k)
+        {
+            tau[k][i] = t[k];
+        }
+    }
+}
