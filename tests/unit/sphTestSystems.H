@@ -16,11 +16,21 @@ Description
 #include "sphSystem.H"
 #include "IStringStream.H"
 #include "Random.H"
+#include "sphPairArrays.H"
+#include <limits>
 
 namespace Foam
 {
 namespace sphTest
 {
+
+//- Relative tolerance of a rate from the pair loop against the same sum
+//  done by hand in double: a hundred round-offs of the pair arithmetic
+//  (single precision unless built with SPHFOAM_DOUBLE_PAIRS), and no
+//  looser than 1e-12
+constexpr scalar pairTolerance =
+    100*std::numeric_limits<pairScalar>::epsilon() > 1e-12
+  ? 100*std::numeric_limits<pairScalar>::epsilon() : 1e-12;
 
 //- Settings as constant/sphProperties would give them
 inline dictionary settings(const string& entries)

@@ -70,7 +70,7 @@ TEST_CASE("symmetric momentum conserves total momentum to round-off", "[momentum
     const vector total = sum(sym.dudt);
     const scalar scale = sum(mag(sym.dudt));
     INFO("symmetric: |sum dudt| = " << mag(total) << " of " << scale);
-    CHECK(mag(total) < 1e-12*scale);
+    CHECK(mag(total) < sphTest::pairTolerance*scale);
 
     // The asymmetric form is not conservative: the test can tell them apart
     const scalar asymTotal = mag(sum(asym.dudt));

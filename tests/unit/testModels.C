@@ -129,7 +129,7 @@ TEST_CASE("fourtakas diffusion vanishes in water at rest, molteni does not", "[d
     INFO("max |D| molteni " << molteni << ", fourtakas " << fourtakas);
     CHECK(max(mag(drhoN)) == 0);
     CHECK(molteni > 1e-3);
-    CHECK(fourtakas < 1e-10*molteni);
+    CHECK(fourtakas < sphTest::pairTolerance*molteni);
 }
 
 

@@ -233,8 +233,16 @@ TEST_CASE("XSPH of two particles matches the formula", "[xsph]")
         INFO("eps " << eps);
         for (label d = 0; d < 2; ++d)
         {
-            CHECK(rates.drdt[i1][d] == Approx(e1[d]).epsilon(1e-13));
-            CHECK(rates.drdt[i2][d] == Approx(e2[d]).epsilon(1e-13));
+            CHECK
+            (
+                rates.drdt[i1][d]
+             == Approx(e1[d]).epsilon(sphTest::pairTolerance)
+            );
+            CHECK
+            (
+                rates.drdt[i2][d]
+             == Approx(e2[d]).epsilon(sphTest::pairTolerance)
+            );
         }
         if (eps > 0)
         {
@@ -290,8 +298,16 @@ TEST_CASE("artificial viscosity: zero for separating pairs, Monaghan's value for
         const label i1 = byId(F, 0), i2 = byId(F, 1);
         for (label d = 0; d < 2; ++d)
         {
-            CHECK(rc.dudt[i1][d] == Approx(a1[d]).epsilon(1e-12));
-            CHECK(rc.dudt[i2][d] == Approx(-a1[d]).epsilon(1e-12));
+            CHECK
+            (
+                rc.dudt[i1][d]
+             == Approx(a1[d]).epsilon(sphTest::pairTolerance)
+            );
+            CHECK
+            (
+                rc.dudt[i2][d]
+             == Approx(-a1[d]).epsilon(sphTest::pairTolerance)
+            );
         }
         // It decelerates the pair
         CHECK((rc.dudt[i1] & closing) < 0);
@@ -351,7 +367,11 @@ TEST_CASE("boundary density rate next to a moving fluid particle", "[boundary]")
     }
     CHECK(reached >= 3);
     CHECK(unreached >= 2);
-    CHECK(rates.drhodtFluid[0] == Approx(fluidRate).epsilon(1e-12));
+    CHECK
+    (
+        rates.drhodtFluid[0]
+     == Approx(fluidRate).epsilon(sphTest::pairTolerance)
+    );
     CHECK(rates.drhodtFluid[0] > 0);
 
     // A wall at rest next to fluid at rest: no density change
@@ -408,9 +428,13 @@ TEST_CASE("CFL time step against a hand computation", "[cfl]")
         const scalar dt =
             expected(s().h, s().kernel(), c.first, c.second, dtF, dtV);
         INFO("g " << c.first.y() << " v " << c.second.x() << " " << c.second.y());
-        CHECK(rates.dtForce == Approx(dtF).epsilon(1e-12));
-        CHECK(rates.dtViscous == Approx(dtV).epsilon(1e-12));
-        CHECK(s().cflDeltaT(rates) == Approx(dt).epsilon(1e-12));
+        CHECK(rates.dtForce == Approx(dtF).epsilon(sphTest::pairTolerance));
+        CHECK(rates.dtViscous == Approx(dtV).epsilon(sphTest::pairTolerance));
+        CHECK
+        (
+            s().cflDeltaT(rates)
+         == Approx(dt).epsilon(sphTest::pairTolerance)
+        );
         (dtF < dtV ? forceGoverns : viscousGoverns) += 1;
     }
     CHECK(forceGoverns >= 1);

@@ -38,7 +38,7 @@ void Foam::sphDensityFilters::shepard(sphSystem& s)
         [&](const auto& K)
         {
             const scalar supp2 = sqr(2*s.h);
-            const scalar W0 = K.value(0);
+            const scalar W0 = K.value(scalar(0));
 
             #pragma omp parallel for schedule(static)
             for (label i = 0; i < nF; ++i)

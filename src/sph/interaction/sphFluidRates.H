@@ -51,14 +51,14 @@ template<>
 struct hasDiffusion<sphPair::noDiffusion> : std::false_type {};
 
 
-//- What the pair loop reads of particle i
+//- What the pair loop reads of particle i, in the pair arithmetic's type
 struct pairParticle
 {
-    point r;
-    vector u;
-    scalar rho, p, pOverRho2, c, invBp;
-    tensor Linv;
-    symmTensor tauOverRho2;
+    typedef pairScalar T;
+    T x, y, z, ux, uy, uz;
+    T rho, rhoMinusRho0, p, pOverRho2, c, invBp;
+    T L[9];
+    T tau[6];
 };
 
 
@@ -66,9 +66,10 @@ struct pairParticle
 template<label L>
 struct laneSums
 {
-    scalar ax[L] = {}, ay[L] = {}, az[L] = {};
-    scalar sx[L] = {}, sy[L] = {}, sz[L] = {};
-    scalar drho[L] = {}, diag[L] = {}, maxMu[L] = {};
+    typedef pairScalar T;
+    T ax[L] = {}, ay[L] = {}, az[L] = {};
+    T sx[L] = {}, sy[L] = {}, sz[L] = {};
+    T drho[L] = {}, diag[L] = {}, maxMu[L] = {};
 };
 
 
@@ -76,7 +77,9 @@ struct laneSums
 //  neighbours before jEnd within the support; any other lane adds zero
 //  (its mass masked). Fluid pairs (FluidPair) add density diffusion, XSPH
 //  and the SPS stress; boundary particles are at rest in the momentum
-//  equation and move with uRho in continuity.
+//  equation and move with uRho in continuity. Components are plain
+//  scalars: the compiler vectorises this loop only without OpenFOAM's
+//  vector objects in it.
 template
 <
     class Kernel,
@@ -97,113 +100,114 @@ inline void addBlock
     const sphPairArrays& P,
     const label j0,
     const label jEnd,
-    const scalar supp2,
-    const scalar tiny2,
+    const pairScalar supp2,
+    const pairScalar tiny2,
     laneSums<L>& S
 )
 {
+    typedef pairScalar T;
     constexpr bool vectorVisc = hasVectorViscosity<Viscosity>::value;
     constexpr bool diffusion = hasDiffusion<Diffusion>::value;
     constexpr bool sps = hasSpsStress<Viscosity>::value;
 
-    const scalar* __restrict__ x = P.x.cdata();
-    const scalar* __restrict__ y = P.y.cdata();
-    const scalar* __restrict__ z = P.z.cdata();
-    const scalar* __restrict__ ux = P.ux.cdata();
-    const scalar* __restrict__ uy = P.uy.cdata();
-    const scalar* __restrict__ uz = P.uz.cdata();
-    const scalar* __restrict__ vx = P.uRhoX();
-    const scalar* __restrict__ vy = P.uRhoY();
-    const scalar* __restrict__ vz = P.uRhoZ();
-    const scalar* __restrict__ rhoP = P.rho.cdata();
-    const scalar* __restrict__ pP = P.p.cdata();
-    const scalar* __restrict__ prP = P.pOverRho2.cdata();
-    const scalar* __restrict__ cP = P.c.cdata();
-    const scalar* __restrict__ mP = P.m.cdata();
-    const scalar* __restrict__ tXX = sps ? P.tau[0].cdata() : nullptr;
-    const scalar* __restrict__ tXY = sps ? P.tau[1].cdata() : nullptr;
-    const scalar* __restrict__ tXZ = sps ? P.tau[2].cdata() : nullptr;
-    const scalar* __restrict__ tYY = sps ? P.tau[3].cdata() : nullptr;
-    const scalar* __restrict__ tYZ = sps ? P.tau[4].cdata() : nullptr;
-    const scalar* __restrict__ tZZ = sps ? P.tau[5].cdata() : nullptr;
+    const T* __restrict__ x = P.x.cdata();
+    const T* __restrict__ y = P.y.cdata();
+    const T* __restrict__ z = P.z.cdata();
+    const T* __restrict__ ux = P.ux.cdata();
+    const T* __restrict__ uy = P.uy.cdata();
+    const T* __restrict__ uz = P.uz.cdata();
+    const T* __restrict__ vx = P.uRhoX();
+    const T* __restrict__ vy = P.uRhoY();
+    const T* __restrict__ vz = P.uRhoZ();
+    const T* __restrict__ rhoP = P.rho.cdata();
+    const T* __restrict__ dRhoP = P.rhoMinusRho0.cdata();
+    const T* __restrict__ pP = P.p.cdata();
+    const T* __restrict__ prP = P.pOverRho2.cdata();
+    const T* __restrict__ cP = P.c.cdata();
+    const T* __restrict__ mP = P.m.cdata();
+    const T* __restrict__ tXX = sps ? P.tau[0].cdata() : nullptr;
+    const T* __restrict__ tXY = sps ? P.tau[1].cdata() : nullptr;
+    const T* __restrict__ tXZ = sps ? P.tau[2].cdata() : nullptr;
+    const T* __restrict__ tYY = sps ? P.tau[3].cdata() : nullptr;
+    const T* __restrict__ tYZ = sps ? P.tau[4].cdata() : nullptr;
+    const T* __restrict__ tZZ = sps ? P.tau[5].cdata() : nullptr;
 
-    const scalar xi = I.r.x(), yi = I.r.y(), zi = I.r.z();
-    const scalar uix = I.u.x(), uiy = I.u.y(), uiz = I.u.z();
-    const scalar rhoi = I.rho, pi = I.p, pri = I.pOverRho2, ci = I.c;
-    const scalar invBpi = I.invBp;
-    const tensor& Li = I.Linv;
-    const scalar Lxx = Li.xx(), Lxy = Li.xy(), Lxz = Li.xz();
-    const scalar Lyx = Li.yx(), Lyy = Li.yy(), Lyz = Li.yz();
-    const scalar Lzx = Li.zx(), Lzy = Li.zy(), Lzz = Li.zz();
-    const symmTensor& Ti = I.tauOverRho2;
-    const scalar Tixx = Ti.xx(), Tixy = Ti.xy(), Tixz = Ti.xz();
-    const scalar Tiyy = Ti.yy(), Tiyz = Ti.yz(), Tizz = Ti.zz();
+    const T xi = I.x, yi = I.y, zi = I.z;
+    const T uix = I.ux, uiy = I.uy, uiz = I.uz;
+    const T rhoi = I.rho, dRhoi = I.rhoMinusRho0;
+    const T pi = I.p, pri = I.pOverRho2, ci = I.c, invBpi = I.invBp;
+    const T Lxx = I.L[0], Lxy = I.L[1], Lxz = I.L[2];
+    const T Lyx = I.L[3], Lyy = I.L[4], Lyz = I.L[5];
+    const T Lzx = I.L[6], Lzy = I.L[7], Lzz = I.L[8];
+    const T Tixx = I.tau[0], Tixy = I.tau[1], Tixz = I.tau[2];
+    const T Tiyy = I.tau[3], Tiyz = I.tau[4], Tizz = I.tau[5];
 
-    scalar* __restrict__ ax = S.ax;
-    scalar* __restrict__ ay = S.ay;
-    scalar* __restrict__ az = S.az;
-    scalar* __restrict__ sx = S.sx;
-    scalar* __restrict__ sy = S.sy;
-    scalar* __restrict__ sz = S.sz;
-    scalar* __restrict__ drho = S.drho;
-    scalar* __restrict__ diag = S.diag;
-    scalar* __restrict__ maxMu = S.maxMu;
+    T* __restrict__ ax = S.ax;
+    T* __restrict__ ay = S.ay;
+    T* __restrict__ az = S.az;
+    T* __restrict__ sx = S.sx;
+    T* __restrict__ sy = S.sy;
+    T* __restrict__ sz = S.sz;
+    T* __restrict__ drho = S.drho;
+    T* __restrict__ diag = S.diag;
+    T* __restrict__ maxMu = S.maxMu;
 
-    // Components as plain scalars: the compiler vectorises this loop only
-    // without OpenFOAM's vector objects in it
     #pragma omp simd
     for (label l = 0; l < L; ++l)
     {
         const label j = j0 + l;
-        const scalar dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-        const scalar r2 = dx*dx + dy*dy + dz*dz;
+        const T dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+        const T r2 = dx*dx + dy*dy + dz*dz;
         const bool in = (j < jEnd) & (r2 < supp2) & (r2 > tiny2);
-        const scalar mj = in ? mP[j] : 0;
-        const scalar rhoj = rhoP[j];
-        const scalar r = std::sqrt(r2);
-        const scalar fac = K.gradFactor(r);
+        const T mj = in ? mP[j] : T(0);
+        const T rhoj = rhoP[j];
+        const T r = std::sqrt(r2);
+        const T fac = K.gradFactor(r);
 
         // v_ij; for a boundary particle v_j = 0, and uRho in continuity
-        const scalar uijx = FluidPair ? uix - ux[j] : uix;
-        const scalar uijy = FluidPair ? uiy - uy[j] : uiy;
-        const scalar uijz = FluidPair ? uiz - uz[j] : uiz;
-        const scalar wx = FluidPair ? uijx : uix - vx[j];
-        const scalar wy = FluidPair ? uijy : uiy - vy[j];
-        const scalar wz = FluidPair ? uijz : uiz - vz[j];
-        const scalar vr = uijx*dx + uijy*dy + uijz*dz;
+        const T uijx = FluidPair ? uix - ux[j] : uix;
+        const T uijy = FluidPair ? uiy - uy[j] : uiy;
+        const T uijz = FluidPair ? uiz - uz[j] : uiz;
+        const T wx = FluidPair ? uijx : uix - vx[j];
+        const T wy = FluidPair ? uijy : uiy - vy[j];
+        const T wz = FluidPair ? uijz : uiz - vz[j];
+        const T vr = uijx*dx + uijy*dy + uijz*dz;
 
-        scalar mu = 0;
-        const scalar term =
+        T mu = 0;
+        const T term =
             Pressure::term(pi, pP[j], pri, prP[j], rhoi, rhoj)
           + visc.scalarTerm(vr, r2, ci, cP[j], rhoi, rhoj, mu);
         maxMu[l] = (in & (mu > maxMu[l])) ? mu : maxMu[l];
 
         // grad_i W_ij: fac d, or L_i . (fac d) corrected
-        scalar gx = fac*dx, gy = fac*dy, gz = fac*dz;
+        T gx = fac*dx, gy = fac*dy, gz = fac*dz;
         if constexpr (Corrected)
         {
-            const scalar cx = Lxx*gx + Lxy*gy + Lxz*gz;
-            const scalar cy = Lyx*gx + Lyy*gy + Lyz*gz;
-            const scalar cz = Lzx*gx + Lzy*gy + Lzz*gz;
+            const T cx = Lxx*gx + Lxy*gy + Lxz*gz;
+            const T cy = Lyx*gx + Lyy*gy + Lyz*gz;
+            const T cz = Lzx*gx + Lzy*gy + Lzz*gz;
             gx = cx;
             gy = cy;
             gz = cz;
         }
-        const scalar dDotGradW = dx*gx + dy*gy + dz*gz;
+        const T dDotGradW = dx*gx + dy*gy + dz*gz;
 
-        scalar dr = mj*(wx*gx + wy*gy + wz*gz);
-        const scalar mt = mj*term;
-        scalar accx = -mt*gx, accy = -mt*gy, accz = -mt*gz;
+        T dr = mj*(wx*gx + wy*gy + wz*gz);
+        const T mt = mj*term;
+        T accx = -mt*gx, accy = -mt*gy, accz = -mt*gz;
         if constexpr (FluidPair && diffusion)
         {
-            const scalar w = diff.weight(dDotGradW, r2, mj, rhoj);
-            dr += w*diff.difference(rhoi, rhoj, dx, dy, dz, invBpi);
+            // d masked too: the padding's distance would overflow the
+            // hydrostatic series (0*inf)
+            const T w = diff.weight(dDotGradW, r2, mj, rhoj);
+            const T mx = in ? dx : T(0), my = in ? dy : T(0);
+            const T mz = in ? dz : T(0);
+            dr += w*diff.difference(rhoi, dRhoi, dRhoP[j], mx, my, mz, invBpi);
             diag[l] += w;
         }
         if constexpr (vectorVisc)
         {
-            const scalar f =
-                visc.velocityFactor(dDotGradW, r2, rhoi, rhoj, mj);
+            const T f = visc.velocityFactor(dDotGradW, r2, rhoi, rhoj, mj);
             accx += f*uijx;
             accy += f*uijy;
             accz += f*uijz;
@@ -211,9 +215,9 @@ inline void addBlock
         if constexpr (FluidPair && sps)
         {
             // m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W
-            const scalar txx = Tixx + tXX[j], txy = Tixy + tXY[j];
-            const scalar txz = Tixz + tXZ[j], tyy = Tiyy + tYY[j];
-            const scalar tyz = Tiyz + tYZ[j], tzz = Tizz + tZZ[j];
+            const T txx = Tixx + tXX[j], txy = Tixy + tXY[j];
+            const T txz = Tixz + tXZ[j], tyy = Tiyy + tYY[j];
+            const T tyz = Tiyz + tYZ[j], tzz = Tizz + tZZ[j];
             accx += mj*(txx*gx + txy*gy + txz*gz);
             accy += mj*(txy*gx + tyy*gy + tyz*gz);
             accz += mj*(txz*gx + tyz*gy + tzz*gz);
@@ -225,7 +229,7 @@ inline void addBlock
 
         if constexpr (FluidPair && Xsph)
         {
-            const scalar wk = 2*mj/(rhoi + rhoj)*K.value(r);
+            const T wk = T(2)*mj/(rhoi + rhoj)*K.value(r);
             sx[l] -= wk*uijx;
             sy[l] -= wk*uijy;
             sz[l] -= wk*uijz;
@@ -252,13 +256,12 @@ void fluidRates
     sphRates& rates
 )
 {
-    constexpr bool vectorVisc = hasVectorViscosity<Viscosity>::value;
     constexpr bool diffusion = hasDiffusion<Diffusion>::value;
     constexpr bool sps = hasSpsStress<Viscosity>::value;
 
     const scalar h = s.h;
-    const scalar supp2 = sqr(2*h);
-    const scalar tiny2 = 1e-18*h*h;
+    const pairScalar supp2T = sqr(2*h);
+    const pairScalar tiny2T = 1e-18*h*h;
     const scalar eps = s.models.xsphEpsilon;
     const vector g = s.g;
 
@@ -292,17 +295,30 @@ void fluidRates
         reduction(min:dtForce) reduction(min:dtViscous)
     for (label i = 0; i < nF; ++i)
     {
-        const point ri = F.r[i];
-        const vector ui = F.u[i];
-        const scalar rhoi = F.rho[i];
-        const scalar pi = F.p[i];
-        const scalar pri = F.pOverRho2[i];
-        const scalar ci = F.c[i];
-        const scalar invBpi = diffusion ? invBp[i] : 0;
+        typedef pairScalar T;
+        pairParticle I;
+        I.x = PF.x[i];
+        I.y = PF.y[i];
+        I.z = PF.z[i];
+        I.ux = PF.ux[i];
+        I.uy = PF.uy[i];
+        I.uz = PF.uz[i];
+        I.rho = PF.rho[i];
+        I.rhoMinusRho0 = PF.rhoMinusRho0[i];
+        I.p = PF.p[i];
+        I.pOverRho2 = PF.pOverRho2[i];
+        I.c = PF.c[i];
+        I.invBp = diffusion ? T(invBp[i]) : T(0);
         const tensor Li = Corrected ? Linv[i] : tensor::I;
+        for (direction k = 0; k < 9; ++k)
+        {
+            I.L[k] = Li[k];
+        }
         const symmTensor taui = sps ? tau[i] : symmTensor::zero;
-
-        const pairParticle I{ri, ui, rhoi, pi, pri, ci, invBpi, Li, taui};
+        for (direction k = 0; k < 6; ++k)
+        {
+            I.tau[k] = taui[k];
+        }
         laneSums<L> S;
 
         const label celli = F.cell[i];
@@ -313,7 +329,7 @@ void fluidRates
             {
                 addBlock<Kernel, Pressure, Xsph, Corrected, true>
                 (
-                    K, visc, diff, I, PF, j0, jEnd, supp2, tiny2, S
+                    K, visc, diff, I, PF, j0, jEnd, supp2T, tiny2T, S
                 );
             }
         );
@@ -324,7 +340,7 @@ void fluidRates
             {
                 addBlock<Kernel, Pressure, Xsph, Corrected, false>
                 (
-                    K, visc, diff, I, PB, j0, jEnd, supp2, tiny2, S
+                    K, visc, diff, I, PB, j0, jEnd, supp2T, tiny2T, S
                 );
             }
         );
@@ -338,11 +354,13 @@ void fluidRates
         {
             acc += vector(S.ax[l], S.ay[l], S.az[l]);
             xsph += vector(S.sx[l], S.sy[l], S.sz[l]);
-            drhoi += S.drho[l];
-            diagi += S.diag[l];
-            maxMui = max(maxMui, S.maxMu[l]);
+            drhoi += scalar(S.drho[l]);
+            diagi += scalar(S.diag[l]);
+            maxMui = max(maxMui, scalar(S.maxMu[l]));
         }
 
+        const vector ui = F.u[i];
+        const scalar ci = F.c[i];
         const vector a = acc + g;
         rates.dudt[i] = a;
         rates.drdt[i] = Xsph ? ui + eps*xsph : ui;

@@ -145,8 +145,9 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
 
 void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
 {
-    rates.fluidArrays.set(s.fluid, true, s.eos.rho0());
-    rates.boundaryArrays.set(s.boundary, false, s.eos.rho0());
+    const point& origin = s.fluidCells.origin();
+    rates.fluidArrays.set(s.fluid, true, s.eos.rho0(), origin);
+    rates.boundaryArrays.set(s.boundary, false, s.eos.rho0(), origin);
     withKernel
     (
         s.kernel(),

@@ -10,20 +10,22 @@ void Foam::sphPairArrays::set
 (
     const sphParticles& P,
     const bool fluid,
-    const scalar rho0
+    const scalar rho0,
+    const point& origin
 )
 {
     const label n = P.size();
     const label nPad = n + lanes;
     for
     (
-        scalarList* a
-      : {&x, &y, &z, &ux, &uy, &uz, &rho, &p, &pOverRho2, &c, &m}
+        pairList* a
+      : {&x, &y, &z, &ux, &uy, &uz, &rho, &rhoMinusRho0, &p, &pOverRho2, &c,
+         &m}
     )
     {
         a->setSize(nPad);
     }
-    scalarList* uRho[3] = {&ux, &uy, &uz};
+    pairList* uRho[3] = {&ux, &uy, &uz};
     if (!fluid)
     {
         for (label k = 0; k < 3; ++k)
@@ -37,8 +39,9 @@ void Foam::sphPairArrays::set
     for (label i = 0; i < nPad; ++i)
     {
         const bool real = i < n;
-        const vector r = real ? P.r[i] : vector::uniform(GREAT);
+        const vector r = real ? P.r[i] - origin : vector::uniform(GREAT);
         const vector u = real ? P.u[i] : Zero;
+        const scalar rhoi = real ? P.rho[i] : rho0;
         x[i] = r.x();
         y[i] = r.y();
         z[i] = r.z();
@@ -48,7 +51,8 @@ void Foam::sphPairArrays::set
         (*uRho[0])[i] = u.x();
         (*uRho[1])[i] = u.y();
         (*uRho[2])[i] = u.z();
-        rho[i] = real ? P.rho[i] : rho0;
+        rho[i] = rhoi;
+        rhoMinusRho0[i] = rhoi - rho0;
         p[i] = real ? P.p[i] : 0;
         pOverRho2[i] = real ? P.pOverRho2[i] : 0;
         c[i] = real ? P.c[i] : 1;

@@ -9,9 +9,19 @@ Class
 Description
     What the pair loop reads of one particle set, one flat array per
     component (structure of arrays), so that a block of lanes consecutive
-    neighbours is one vector load per quantity. Each array holds lanes
-    entries past the last particle (far away, massless, at rest with rho0),
-    so a block that starts at the last particle reads inside the arrays.
+    neighbours is one vector load per quantity.
+
+    The pair arithmetic is in pairScalar: single precision (twice the
+    lanes per vector), unless built with -DSPHFOAM_DOUBLE_PAIRS; the state
+    the time scheme advances stays in double, and the rates are summed in
+    double per particle (docs/method.md, section 10). Positions are taken
+    relative to the grid's origin (so their single-precision spacing is
+    that of the domain's size, not of the coordinates'), and densities also
+    as rho - rho0 (so a density difference keeps its digits).
+
+    Each array holds lanes entries past the last particle (far away,
+    massless, at rest with rho0), so a block that starts at the last
+    particle reads inside the arrays.
 
     uRho is the velocity in the continuity equation: the fluid's own
     velocity, or for boundary particles their velocity (zero for dynamic
@@ -28,49 +38,66 @@ SourceFiles
 
 #include "sphParticles.H"
 #include "symmTensorField.H"
+#include "point.H"
 
 namespace Foam
 {
+
+#ifdef SPHFOAM_DOUBLE_PAIRS
+typedef double pairScalar;
+#else
+typedef float pairScalar;
+#endif
 
 class sphPairArrays
 {
 public:
 
-    //- Neighbours per block of the pair loop: lane l of a block starting
-    //  at j0 takes neighbour j0 + l, whatever the vector width, so the sums
-    //  do not depend on the machine's alignment or the number of threads
-    static constexpr label lanes = 8;
+    typedef List<pairScalar> pairList;
 
-    scalarList x, y, z;
-    scalarList ux, uy, uz;
-    scalarList rho, p, pOverRho2, c, m;
+    //- Neighbours per block of the pair loop (a 64-byte vector): lane l
+    //  of a block starting at j0 takes neighbour j0 + l whatever the
+    //  machine's vector width, so the sums depend neither on it nor on the
+    //  alignment or the number of threads
+    static constexpr label lanes = 64/sizeof(pairScalar);
 
-    //- Copy the state of particles; u is zero for boundary particles
-    //  (fluid false), whose velocity goes to uRho only
-    void set(const sphParticles& P, const bool fluid, const scalar rho0);
+    pairList x, y, z;
+    pairList ux, uy, uz;
+    pairList rho, rhoMinusRho0, p, pOverRho2, c, m;
 
-    //- SPS stress tau/rho^2 by component (xx, xy, xz, yy, yz, zz), with
-    //  the same padding; empty unless setStress was called
-    scalarList tau[6];
+    //- SPS stress tau/rho^2 by component (xx, xy, xz, yy, yz, zz); empty
+    //  unless setStress was called
+    pairList tau[6];
+
+    //- Copy the state of particles, positions relative to origin; u is
+    //  zero for boundary particles (fluid false), whose velocity goes to
+    //  uRho only
+    void set
+    (
+        const sphParticles& P,
+        const bool fluid,
+        const scalar rho0,
+        const point& origin
+    );
 
     //- Copy the SPS stress of each particle (sps on only)
     void setStress(const UList<symmTensor>& tauOverRho2);
 
     //- Continuity velocity (the same storage as u for the fluid)
-    const scalar* uRhoX() const { return uRho_[0]; }
-    const scalar* uRhoY() const { return uRho_[1]; }
-    const scalar* uRhoZ() const { return uRho_[2]; }
+    const pairScalar* uRhoX() const { return uRho_[0]; }
+    const pairScalar* uRhoY() const { return uRho_[1]; }
+    const pairScalar* uRhoZ() const { return uRho_[2]; }
 
-    //- Bytes held per particle
+    //- Bytes held per particle (without the SPS stress)
     static constexpr label bytesPerParticle()
     {
-        return 14*sizeof(scalar);
+        return 15*sizeof(pairScalar);
     }
 
 private:
 
-    scalarList uRhoStore_[3];
-    const scalar* uRho_[3] = {nullptr, nullptr, nullptr};
+    pairList uRhoStore_[3];
+    const pairScalar* uRho_[3] = {nullptr, nullptr, nullptr};
 };
 
 } // End namespace Foam

@@ -54,6 +54,7 @@ public:
     // Member Functions
 
         const labelVector& nCells() const { return n_; }
+        const point& origin() const { return origin_; }
         const labelList& cellStart() const { return cellStart_; }
 
         //- Cell holding p (p must be inside)

@@ -38,27 +38,30 @@ public:
     cubicSpline(const label nDims, const scalar h);
 
     // Branch-free (selects, not jumps), so that the vectorised pair loop
-    // can take them; zero for q >= 2
+    // can take them; zero for q >= 2. T is double, or float in the pair
+    // loop.
 
-    inline scalar value(const scalar r) const
+    template<class T, class = ifFloating<T>>
+    inline T value(const T r) const
     {
-        const scalar q = r*invH_;
-        const scalar t = 2 - q;
-        const scalar outer = 0.25*aD_*t*t*t;
-        const scalar inner = aD_*(1 - q*q*(1.5 - 0.75*q));
-        return q < 1 ? inner : (q < 2 ? outer : 0);
+        const T q = r*T(invH_);
+        const T t = T(2) - q;
+        const T outer = T(0.25)*T(aD_)*t*t*t;
+        const T inner = T(aD_)*(T(1) - q*q*(T(1.5) - T(0.75)*q));
+        return q < T(1) ? inner : (q < T(2) ? outer : T(0));
     }
 
     //- (dW/dr)/r
-    inline scalar gradFactor(const scalar r) const
+    template<class T, class = ifFloating<T>>
+    inline T gradFactor(const T r) const
     {
-        const scalar q = r*invH_;
-        const scalar invH2 = invH_*invH_;
-        const scalar t = 2 - q;
+        const T q = r*T(invH_);
+        const T invH2 = T(invH_)*T(invH_);
+        const T t = T(2) - q;
         // q >= 1 in the outer branch, so the division is safe where used
-        const scalar outer = -0.75*aD_*t*t/(q < 1 ? 1 : q)*invH2;
-        const scalar inner = aD_*(-3 + 2.25*q)*invH2;
-        return q < 1 ? inner : (q < 2 ? outer : 0);
+        const T outer = T(-0.75)*T(aD_)*t*t/(q < T(1) ? T(1) : q)*invH2;
+        const T inner = T(aD_)*(T(-3) + T(2.25)*q)*invH2;
+        return q < T(1) ? inner : (q < T(2) ? outer : T(0));
     }
 };
 

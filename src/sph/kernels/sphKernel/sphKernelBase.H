@@ -16,9 +16,16 @@ Description
 #define sphKernelBase_H
 
 #include "sphKernel.H"
+#include <type_traits>
 
 namespace Foam
 {
+
+//- The kernels' value(r) and gradFactor(r) take double (the default) or
+//  float (the pair loop), not an integer literal
+template<class T>
+using ifFloating = std::enable_if_t<std::is_floating_point_v<T>>;
+
 
 template<class Kernel>
 class sphKernelBase

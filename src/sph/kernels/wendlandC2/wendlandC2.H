@@ -37,22 +37,26 @@ public:
     wendlandC2(const label nDims, const scalar h);
 
     // Branch-free, so that the vectorised pair loop can take them: t is
-    // clipped to zero for q >= 2
+    // clipped to zero for q >= 2. T is double, or float in the pair loop.
 
-    inline scalar value(const scalar r) const
+    template<class T, class = ifFloating<T>>
+    inline T value(const T r) const
     {
-        const scalar q = r*invH_;
-        const scalar t = max(1 - 0.5*q, scalar(0));
-        const scalar t2 = t*t;
-        return aD_*t2*t2*(2*q + 1);
+        const T q = r*T(invH_);
+        const T t1 = T(1) - T(0.5)*q;
+        const T t = t1 > T(0) ? t1 : T(0);
+        const T t2 = t*t;
+        return T(aD_)*t2*t2*(T(2)*q + T(1));
     }
 
     //- (dW/dr)/r = -5 a_D (1 - q/2)^3/h^2
-    inline scalar gradFactor(const scalar r) const
+    template<class T, class = ifFloating<T>>
+    inline T gradFactor(const T r) const
     {
-        const scalar q = r*invH_;
-        const scalar t = max(1 - 0.5*q, scalar(0));
-        return -5*aD_*t*t*t*invH_*invH_;
+        const T q = r*T(invH_);
+        const T t1 = T(1) - T(0.5)*q;
+        const T t = t1 > T(0) ? t1 : T(0);
+        return T(-5)*T(aD_)*t*t*t*T(invH_)*T(invH_);
     }
 };
 

@@ -65,21 +65,19 @@ namespace sphPair
 
 struct noDiffusion
 {
-    inline scalar weight
-    (
-        const scalar, const scalar, const scalar, const scalar
-    ) const
+    template<class T>
+    inline T weight(const T, const T, const T, const T) const
     {
-        return 0;
+        return T(0);
     }
 
-    inline scalar difference
+    template<class T>
+    inline T difference
     (
-        const scalar, const scalar, const scalar, const scalar,
-        const scalar, const scalar
+        const T, const T, const T, const T, const T, const T, const T
     ) const
     {
-        return 0;
+        return T(0);
     }
 };
 
@@ -91,22 +89,24 @@ struct molteniDiffusion
     scalar eta2;
 
     //- dDotGradW = r_ij . grad_i W_ij (<= 0)
-    inline scalar weight
+    template<class T>
+    inline T weight
     (
-        const scalar dDotGradW, const scalar r2, const scalar mj,
-        const scalar rhoj
+        const T dDotGradW, const T r2, const T mj, const T rhoj
     ) const
     {
-        return coef*(-dDotGradW)/(r2 + eta2)*(mj/rhoj);
+        return T(coef)*(-dDotGradW)/(r2 + T(eta2))*(mj/rhoj);
     }
 
-    inline scalar difference
+    //- drhoi, drhoj: rho - rho0 (a density difference from them is exact)
+    template<class T>
+    inline T difference
     (
-        const scalar rhoi, const scalar rhoj, const scalar, const scalar,
-        const scalar, const scalar
+        const T, const T drhoi, const T drhoj, const T, const T, const T,
+        const T
     ) const
     {
-        return rhoj - rhoi;
+        return drhoj - drhoi;
     }
 };
 
@@ -121,18 +121,19 @@ struct fourtakasDiffusion
     //- Series coefficients of (1 + x)^(1/gamma) - 1
     scalar a1, a2, a3, a4, a5;
 
-    //- (dx, dy, dz) = r_i - r_j; invBpi = 1/(B + p_i)
-    inline scalar difference
+    //- drhoi, drhoj: rho - rho0; (dx, dy, dz) = r_i - r_j;
+    //  invBpi = 1/(B + p_i)
+    template<class T>
+    inline T difference
     (
-        const scalar rhoi, const scalar rhoj,
-        const scalar dx, const scalar dy, const scalar dz,
-        const scalar invBpi
+        const T rhoi, const T drhoi, const T drhoj,
+        const T dx, const T dy, const T dz, const T invBpi
     ) const
     {
-        const scalar x =
-            -(rho0gx*dx + rho0gy*dy + rho0gz*dz)*invBpi;
-        const scalar rhoH = rhoi*(x*(a1 + x*(a2 + x*(a3 + x*(a4 + x*a5)))));
-        return rhoj - rhoi - rhoH;
+        const T x = -(T(rho0gx)*dx + T(rho0gy)*dy + T(rho0gz)*dz)*invBpi;
+        const T rhoH =
+            rhoi*(x*(T(a1) + x*(T(a2) + x*(T(a3) + x*(T(a4) + x*T(a5))))));
+        return drhoj - drhoi - rhoH;
     }
 
     //- Coefficients for the Tait exponent gamma

@@ -45,10 +45,10 @@ namespace sphPair
 //- p_i/rho_i^2 + p_j/rho_j^2 from the cached p/rho^2
 struct symmetricPressure
 {
-    static inline scalar term
+    template<class T>
+    static inline T term
     (
-        const scalar, const scalar, const scalar pri, const scalar prj,
-        const scalar, const scalar
+        const T, const T, const T pri, const T prj, const T, const T
     )
     {
         return pri + prj;
@@ -57,10 +57,10 @@ struct symmetricPressure
 
 struct asymmetricPressure
 {
-    static inline scalar term
+    template<class T>
+    static inline T term
     (
-        const scalar pi, const scalar pj, const scalar, const scalar,
-        const scalar rhoi, const scalar rhoj
+        const T pi, const T pj, const T, const T, const T rhoi, const T rhoj
     )
     {
         return (pj - pi)/(rhoi*rhoj);

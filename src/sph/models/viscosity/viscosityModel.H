@@ -80,30 +80,28 @@ struct artificialViscosity
     scalar h;
     scalar eta2;
 
-    inline scalar scalarTerm
+    template<class T>
+    inline T scalarTerm
     (
-        const scalar vr, const scalar r2,
-        const scalar ci, const scalar cj,
-        const scalar rhoi, const scalar rhoj,
-        scalar& maxMu
+        const T vr, const T r2, const T ci, const T cj, const T rhoi,
+        const T rhoj, T& maxMu
     ) const
     {
-        const scalar mu = h*vr/(r2 + eta2);
-        maxMu = maxMu > mag(mu) ? maxMu : mag(mu);
+        const T mu = T(h)*vr/(r2 + T(eta2));
+        const T magMu = mu < T(0) ? -mu : mu;
+        maxMu = maxMu > magMu ? maxMu : magMu;
         // Zero for separating pairs (vr >= 0), without a branch (the pair
         // loop is vectorised)
-        const scalar muApproach = h*min(vr, scalar(0))/(r2 + eta2);
-        return -alpha*(ci + cj)*muApproach/(rhoi + rhoj);
+        const T muApproach = T(h)*(vr < T(0) ? vr : T(0))/(r2 + T(eta2));
+        return T(-alpha)*(ci + cj)*muApproach/(rhoi + rhoj);
     }
 
     //- Factor of v_ij in the acceleration (none for this model)
-    inline scalar velocityFactor
-    (
-        const scalar, const scalar, const scalar, const scalar,
-        const scalar
-    ) const
+    template<class T>
+    inline T velocityFactor(const T, const T, const T, const T, const T)
+    const
     {
-        return 0;
+        return T(0);
     }
 };
 
@@ -115,26 +113,28 @@ struct laminarViscosity
     scalar h;
     scalar eta2;
 
-    inline scalar scalarTerm
+    template<class T>
+    inline T scalarTerm
     (
-        const scalar vr, const scalar r2,
-        const scalar, const scalar, const scalar, const scalar,
-        scalar& maxMu
+        const T vr, const T r2, const T, const T, const T, const T,
+        T& maxMu
     ) const
     {
-        const scalar mu = h*vr/(r2 + eta2);
-        maxMu = maxMu > mag(mu) ? maxMu : mag(mu);
-        return 0;
+        const T mu = T(h)*vr/(r2 + T(eta2));
+        const T magMu = mu < T(0) ? -mu : mu;
+        maxMu = maxMu > magMu ? maxMu : magMu;
+        return T(0);
     }
 
     //- Factor of v_ij in the acceleration
-    inline scalar velocityFactor
+    template<class T>
+    inline T velocityFactor
     (
-        const scalar dDotGradW, const scalar r2,
-        const scalar rhoi, const scalar rhoj, const scalar mj
+        const T dDotGradW, const T r2, const T rhoi, const T rhoj,
+        const T mj
     ) const
     {
-        return mj*fourNu*dDotGradW/((rhoi + rhoj)*(r2 + eta2));
+        return mj*T(fourNu)*dDotGradW/((rhoi + rhoj)*(r2 + T(eta2)));
     }
 };
 
