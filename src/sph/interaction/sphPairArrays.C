@@ -84,3 +84,20 @@ void Foam::sphPairArrays::setStress(const UList<symmTensor>& tauOverRho2)
         }
     }
 }
+
+
+double Foam::sphPairArrays::byteSize() const
+{
+    double n = 0;
+    for
+    (
+        const pairList* a
+      : {&x, &y, &z, &ux, &uy, &uz, &rho, &rhoMinusRho0, &p, &pOverRho2, &c,
+         &m, &tau[0], &tau[1], &tau[2], &tau[3], &tau[4], &tau[5],
+         &uRhoStore_[0], &uRhoStore_[1], &uRhoStore_[2]}
+    )
+    {
+        n += a->size();
+    }
+    return n*sizeof(pairScalar);
+}

@@ -88,11 +88,8 @@ public:
     const pairScalar* uRhoY() const { return uRho_[1]; }
     const pairScalar* uRhoZ() const { return uRho_[2]; }
 
-    //- Bytes held per particle (without the SPS stress)
-    static constexpr label bytesPerParticle()
-    {
-        return 15*sizeof(pairScalar);
-    }
+    //- Bytes held
+    double byteSize() const;
 
 private:
 

@@ -46,6 +46,20 @@ public:
     sphPairArrays fluidArrays;
     sphPairArrays boundaryArrays;
 
+    //- Bytes held, workspace included
+    double byteSize() const
+    {
+        return
+            double(dudt.size() + drdt.size())*sizeof(vector)
+          + double
+            (
+                drhodtFluid.size() + drhodtBoundary.size()
+              + diffusionDiagonal.size()
+            )*sizeof(scalar)
+          + double(spsStress.size())*sizeof(symmTensor)
+          + fluidArrays.byteSize() + boundaryArrays.byteSize();
+    }
+
     void setSize(const label nFluid, const label nBoundary)
     {
         dudt.setSize(nFluid);

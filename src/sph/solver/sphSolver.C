@@ -663,11 +663,11 @@ void Foam::sphSolver::reportPerformance() const
     const double particleSteps = double(nF)*stepsThisRun_;
     const double allParticleSteps = double(nF + nB)*stepsThisRun_;
 
-    // Memory held per particle: particle arrays, rates, cell lists, mask
+    // Memory held per particle: particle arrays, rates with their
+    // workspace, cell lists, mask
     const double bytes =
         double(nF + nB)*sphParticles::bytesPerParticle()
-      + double(nF)*(2*sizeof(vector) + sizeof(scalar))
-      + double(nB)*sizeof(scalar)
+      + rates_.byteSize()
       + s.fluidCells.byteSize() + s.boundaryCells.byteSize()
       + seeding_->mask.size();
 
