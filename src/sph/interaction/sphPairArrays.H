@@ -14,7 +14,7 @@ Description
     The pair arithmetic is in pairScalar: single precision (twice the
     lanes per vector), unless built with -DSPHFOAM_DOUBLE_PAIRS; the state
     the time scheme advances stays in double, and the rates are summed in
-    double per particle (docs/method.md, section 10). Positions are taken
+    double per particle (docs/method.md, section 13). Positions are taken
     relative to the grid's origin (so their single-precision spacing is
     that of the domain's size, not of the coordinates'), and densities also
     as rho - rho0 (so a density difference keeps its digits).
