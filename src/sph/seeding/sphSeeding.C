@@ -168,12 +168,25 @@ Foam::sphSeeding::sphSeeding
     // Face planes: exact for the convex cells of blockMesh meshes, and much
     // faster than the tet decomposition
     meshSearch search(mesh, polyMesh::FACE_PLANES);
+    const boundBox meshBox(mesh.points(), false);
     labelList cellOf(nPoints, -1);
     for (label k = 0; k < mask.n.z(); ++k)
     for (label j = 0; j < mask.n.y(); ++j)
     for (label i = 0; i < mask.n.x(); ++i)
     {
-        cellOf[mask.index(i, j, k)] = search.findCell(mask.centre(i, j, k));
+        const point c = mask.centre(i, j, k);
+        label celli = search.findCell(c);
+        // A lattice point on a mesh edge or vertex (a mesh finer than dx
+        // and aligned with the lattice) can fail the face test of every
+        // cell around it by round-off: look again a hair away, in a fixed
+        // order, so the seeding stays deterministic
+        for (label t = 0; celli < 0 && t < 3 && meshBox.contains(c); ++t)
+        {
+            vector nudge(Zero);
+            nudge[t] = 1e-6*dx;
+            celli = search.findCell(c + nudge);
+        }
+        cellOf[mask.index(i, j, k)] = celli;
     }
 
     List<char> inside(nPoints);
