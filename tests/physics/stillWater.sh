@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 #
 # Still water 0.4 m deep at dx = 1 cm with density diffusion (fourtakas),
-# modified boundaries (mdbc) and the interior kernel gradient correction:
+# modified boundaries (mdbc) and the interior kernel gradient correction,
+# with the Shepard filter (tests/cases/stillWater/constant/sphProperties):
 # every pressure probe, on the walls and inside, within 1 % of
 # rho g (H - y) from t = 0.5 s on; no gap between the water and the walls
 # larger than dx/2; the kinetic energy decays.
