@@ -2,8 +2,7 @@
 # sphFoam: weakly compressible SPH on OpenFOAM cases
 # SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 #
-# Bit-for-bit reproducibility of the default physics (fourtakas density
-# diffusion, no density filter): 1 and 2 OpenMP threads write identical
+# Bit-for-bit reproducibility: 1 and 2 OpenMP threads write identical
 # files, and a run restarted from its latest time writes what an
 # uninterrupted run writes; so does a run killed with SIGKILL and then
 # restarted from its latest time. Binary clouds are checked against the
@@ -140,11 +139,7 @@ sameResults "restart after SIGKILL equals an uninterrupted run bit for bit" \
     "$two" "$killed" $endTime
 
 # The other models: each line an option set; the 1-thread uninterrupted run
-# against the 2-thread run restarted from its latest time. The first is the
-# source paper's plain scheme (the Shepard filter, no diffusion), written
-# out as tutorials/lobovskyDamBreak writes it; the others write the density
-# diffusion and filter they were chosen with when the defaults were that
-# scheme
+# against the 2-thread run restarted from its latest time
 i=0
 while read -r entries
 do
@@ -189,7 +184,7 @@ do
             "seeded '$seeded', last '$last'"
     fi
 done <<'OPTIONS'
-densityDiffusion none; boundary dbc; densityFilter shepard; densityFilterSteps 30; kernelGradientCorrection off; timeScheme verlet; viscosity artificial; alpha 0.05
-densityDiffusion none; boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls
-kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; densityFilter shepard; kernelGradientCorrection on; boundary mdbc
+densityDiffusion fourtakas; densityFilter none
+boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls
+kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc
 OPTIONS

@@ -25,7 +25,7 @@ do
         || fail "sphSeed runs with: $entries" "$(tail -n 3 "$case/log.models$i")"
     logs+=("$case/log.models$i")
 done <<'MODELS'
-kernel cubicSpline; momentum asymmetric; c0 20; viscosity laminar; sps on; densityDiffusion molteni; boundary mdbc; densityFilter mls; timeScheme symplectic; kernelGradientCorrection on;
+kernel cubicSpline; momentum asymmetric; c0 20; viscosity laminar; sps on; densityDiffusion fourtakas; boundary mdbc; densityFilter mls; timeScheme symplectic; kernelGradientCorrection on;
 MODELS
 
 runChecker "settings table" "$testLib/checkSettingsTable.py" \

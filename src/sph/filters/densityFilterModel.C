@@ -17,6 +17,6 @@ Foam::densityFilterModel::names
 
 Foam::densityFilterModel::densityFilterModel(const sphSettings& settings)
 :
-    type(settings.getEnum(names, "densityFilter", model::none)),
+    type(settings.getEnum(names, "densityFilter", model::shepard)),
     steps(settings.getLabel("densityFilterSteps", 30, 1, 1000000))
 {}
