@@ -482,10 +482,18 @@ void Foam::sphSolver::removeLostParticles()
     sphSystem& s = system_();
     const sphDomainMask& mask = seeding_->mask;
 
-    DynamicList<label> lost;
-    forAll(s.fluid.r, i)
+    // The test in parallel, the list in particle order
+    const label n = s.fluid.size();
+    List<char> outside(n);
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < n; ++i)
     {
-        if (mask.outside(s.fluid.r[i]))
+        outside[i] = mask.outside(s.fluid.r[i]);
+    }
+    DynamicList<label> lost;
+    forAll(outside, i)
+    {
+        if (outside[i])
         {
             lost.append(i);
         }
