@@ -77,7 +77,7 @@ struct laneSums
 //  neighbours before jEnd within the support; any other lane adds zero
 //  (its mass masked). Fluid pairs (FluidPair) add density diffusion, XSPH
 //  and the SPS stress; boundary particles are at rest in the momentum
-//  equation and move with uRho in continuity. Components are plain
+//  equation and move with their u in continuity. Components are plain
 //  scalars: the compiler vectorises this loop only without OpenFOAM's
 //  vector objects in it.
 template
@@ -116,9 +116,6 @@ inline void addBlock
     const T* __restrict__ ux = P.ux.cdata();
     const T* __restrict__ uy = P.uy.cdata();
     const T* __restrict__ uz = P.uz.cdata();
-    const T* __restrict__ vx = P.uRhoX();
-    const T* __restrict__ vy = P.uRhoY();
-    const T* __restrict__ vz = P.uRhoZ();
     const T* __restrict__ rhoP = P.rho.cdata();
     const T* __restrict__ dRhoP = P.rhoMinusRho0.cdata();
     const T* __restrict__ pP = P.p.cdata();
@@ -164,13 +161,12 @@ inline void addBlock
         const T r = std::sqrt(r2);
         const T fac = K.gradFactor(r);
 
-        // v_ij; for a boundary particle v_j = 0, and uRho in continuity
-        const T uijx = FluidPair ? uix - ux[j] : uix;
-        const T uijy = FluidPair ? uiy - uy[j] : uiy;
-        const T uijz = FluidPair ? uiz - uz[j] : uiz;
-        const T wx = FluidPair ? uijx : uix - vx[j];
-        const T wy = FluidPair ? uijy : uiy - vy[j];
-        const T wz = FluidPair ? uijz : uiz - vz[j];
+        // v_ij (u); a boundary particle is at rest in the momentum
+        // equation and moves with its u in continuity (w)
+        const T wx = uix - ux[j], wy = uiy - uy[j], wz = uiz - uz[j];
+        const T uijx = FluidPair ? wx : uix;
+        const T uijy = FluidPair ? wy : uiy;
+        const T uijz = FluidPair ? wz : uiz;
         const T vr = uijx*dx + uijy*dy + uijz*dz;
 
         T mu = 0;
@@ -272,11 +268,6 @@ void fluidRates
 
     const scalar* __restrict__ invBp = diffusion ? s.invBp.cdata() : nullptr;
     const tensor* __restrict__ Linv = Corrected ? s.Linv.cdata() : nullptr;
-    const symmTensor* __restrict__ tau = nullptr;
-    if constexpr (sps)
-    {
-        tau = visc.tauOverRho2;
-    }
 
     if (diffusion)
     {
@@ -314,10 +305,9 @@ void fluidRates
         {
             I.L[k] = Li[k];
         }
-        const symmTensor taui = sps ? tau[i] : symmTensor::zero;
         for (direction k = 0; k < 6; ++k)
         {
-            I.tau[k] = taui[k];
+            I.tau[k] = sps ? PF.tau[k][i] : T(0);
         }
         laneSums<L> S;
 

@@ -94,7 +94,7 @@ void withViscosity(const sphSystem& s, const Kernel& K, sphRates& rates)
         rates.fluidArrays.setStress(rates.spsStress);
         const sphPair::laminarSpsViscosity visc
         {
-            {4*model.nu, s.h, eta2}, rates.spsStress.cdata()
+            {4*model.nu, s.h, eta2}
         };
         withDiffusion<Kernel, Pressure>(s, K, visc, rates);
     }
@@ -146,8 +146,8 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
 void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
 {
     const point& origin = s.fluidCells.origin();
-    rates.fluidArrays.set(s.fluid, true, s.eos.rho0(), origin);
-    rates.boundaryArrays.set(s.boundary, false, s.eos.rho0(), origin);
+    rates.fluidArrays.set(s.fluid, s.eos.rho0(), origin);
+    rates.boundaryArrays.set(s.boundary, s.eos.rho0(), origin);
     withKernel
     (
         s.kernel(),

@@ -9,7 +9,6 @@
 void Foam::sphPairArrays::set
 (
     const sphParticles& P,
-    const bool fluid,
     const scalar rho0,
     const point& origin
 )
@@ -25,15 +24,6 @@ void Foam::sphPairArrays::set
     {
         a->setSize(nPad);
     }
-    pairList* uRho[3] = {&ux, &uy, &uz};
-    if (!fluid)
-    {
-        for (label k = 0; k < 3; ++k)
-        {
-            uRhoStore_[k].setSize(nPad);
-            uRho[k] = &uRhoStore_[k];
-        }
-    }
 
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nPad; ++i)
@@ -45,23 +35,15 @@ void Foam::sphPairArrays::set
         x[i] = r.x();
         y[i] = r.y();
         z[i] = r.z();
-        ux[i] = fluid ? u.x() : 0;
-        uy[i] = fluid ? u.y() : 0;
-        uz[i] = fluid ? u.z() : 0;
-        (*uRho[0])[i] = u.x();
-        (*uRho[1])[i] = u.y();
-        (*uRho[2])[i] = u.z();
+        ux[i] = u.x();
+        uy[i] = u.y();
+        uz[i] = u.z();
         rho[i] = rhoi;
         rhoMinusRho0[i] = rhoi - rho0;
         p[i] = real ? P.p[i] : 0;
         pOverRho2[i] = real ? P.pOverRho2[i] : 0;
         c[i] = real ? P.c[i] : 1;
         m[i] = real ? P.m[i] : 0;
-    }
-
-    for (label k = 0; k < 3; ++k)
-    {
-        uRho_[k] = uRho[k]->cdata();
     }
 }
 
@@ -93,8 +75,7 @@ double Foam::sphPairArrays::byteSize() const
     (
         const pairList* a
       : {&x, &y, &z, &ux, &uy, &uz, &rho, &rhoMinusRho0, &p, &pOverRho2, &c,
-         &m, &tau[0], &tau[1], &tau[2], &tau[3], &tau[4], &tau[5],
-         &uRhoStore_[0], &uRhoStore_[1], &uRhoStore_[2]}
+         &m, &tau[0], &tau[1], &tau[2], &tau[3], &tau[4], &tau[5]}
     )
     {
         n += a->size();

@@ -23,10 +23,10 @@ Description
     massless, at rest with rho0), so a block that starts at the last
     particle reads inside the arrays.
 
-    uRho is the velocity in the continuity equation: the fluid's own
-    velocity, or for boundary particles their velocity (zero for dynamic
-    boundaries, the mirrored normal velocity for mdbc) while their velocity
-    in the momentum equation is zero (a wall at rest).
+    u is the particles' velocity. The pair loop uses a boundary particle's
+    u only in the continuity equation (zero for dynamic boundaries, the
+    mirrored normal velocity for mdbc); in the momentum equation the wall
+    is at rest.
 
 SourceFiles
     sphPairArrays.C
@@ -71,32 +71,15 @@ public:
     //  unless setStress was called
     pairList tau[6];
 
-    //- Copy the state of particles, positions relative to origin; u is
-    //  zero for boundary particles (fluid false), whose velocity goes to
-    //  uRho only
-    void set
-    (
-        const sphParticles& P,
-        const bool fluid,
-        const scalar rho0,
-        const point& origin
-    );
+    //- Copy the state of particles, positions relative to origin
+    void set(const sphParticles& P, const scalar rho0, const point& origin);
 
     //- Copy the SPS stress of each particle (sps on only)
     void setStress(const UList<symmTensor>& tauOverRho2);
 
-    //- Continuity velocity (the same storage as u for the fluid)
-    const pairScalar* uRhoX() const { return uRho_[0]; }
-    const pairScalar* uRhoY() const { return uRho_[1]; }
-    const pairScalar* uRhoZ() const { return uRho_[2]; }
-
     //- Bytes held
     double byteSize() const;
 
-private:
-
-    pairList uRhoStore_[3];
-    const pairScalar* uRho_[3] = {nullptr, nullptr, nullptr};
 };
 
 } // End namespace Foam

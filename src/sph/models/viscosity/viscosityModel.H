@@ -138,15 +138,14 @@ struct laminarViscosity
     }
 };
 
-//- Laminar viscosity with the SPS stress: tauOverRho2[i] = tau_i/rho_i^2
-//  of each fluid particle (sphSpsStress), added as
-//  sum_j m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W over fluid pairs
+//- Laminar viscosity with the SPS stress tau_i/rho_i^2 of each fluid
+//  particle (sphSpsStress, handed to the pair loop in its pair arrays),
+//  added as sum_j m_j (tau_i/rho_i^2 + tau_j/rho_j^2) . grad W over fluid
+//  pairs
 struct laminarSpsViscosity
 :
     public laminarViscosity
-{
-    const symmTensor* tauOverRho2;
-};
+{};
 
 } // End namespace sphPair
 
