@@ -15,6 +15,7 @@
 #include "sphTestSystems.H"
 #include "sphInteraction.H"
 #include "sphDensityFilters.H"
+#include "sphWallPressure.H"
 #include "sphKernelTypes.H"
 #include "sphSpsStress.H"
 #include "mathematicalConstants.H"
@@ -267,6 +268,51 @@ TEST_CASE("mDBC extrapolates a linear fluid pressure to the wall particles exact
     INFO(checked << " wall particles, max error " << worst << " Pa");
     CHECK(checked >= 3*(n - 6));
     CHECK(worst < 1e-7*800);
+}
+
+
+TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pressure under mDBC", "[boundary][sampling]")
+{
+    const dictionary dict(sphTest::settings("dx 0.01; boundary mdbc;"));
+    const sphParameters params(dict);
+    const label n = 16;
+    wallBlock block(n, 0);
+    const taitEquationOfState eos(rho0, 20, 7);
+    // Linear along the wall, uniform across it: the force per area follows
+    auto pWall = [](const scalar x) { return 800 + 3000*x; };
+    forAll(block.fluid.r, i)
+    {
+        block.fluid.rho[i] = eos.rho(pWall(block.fluid.r[i].x()));
+    }
+    autoPtr<sphSystem> s = makeSystem(params, std::move(block));
+    s->prepare();
+
+    for (const scalar x : {6.0*dx, 8.3*dx, 9.5*dx})
+    {
+        scalar p = 0;
+        REQUIRE(sphWallPressure::atWall(*s, point(x, 0, 0), p));
+        INFO("x = " << x << ": " << p << " Pa against " << pWall(x));
+        CHECK(mag(p/pWall(x) - 1) < 0.02);
+    }
+
+    // A point in the water is not on the wall
+    scalar p = 0;
+    CHECK_FALSE(sphWallPressure::atWall(*s, point(8*dx, 2*dx, 0), p));
+
+    // Plain dynamic boundaries at rest density press with the fluid's
+    // half only: what the wall feels is what the reading says
+    const dictionary dbcDict(sphTest::settings("dx 0.01; boundary dbc;"));
+    const sphParameters dbcParams(dbcDict);
+    wallBlock dbcBlock(n, 0);
+    forAll(dbcBlock.fluid.r, i)
+    {
+        dbcBlock.fluid.rho[i] = eos.rho(1000);
+    }
+    autoPtr<sphSystem> d = makeSystem(dbcParams, std::move(dbcBlock));
+    d->prepare();
+    REQUIRE(sphWallPressure::atWall(*d, point(8*dx, 0, 0), p));
+    INFO("dbc: " << p << " Pa");
+    CHECK(mag(p/500 - 1) < 0.02);
 }
 
 

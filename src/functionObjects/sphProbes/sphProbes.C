@@ -8,6 +8,7 @@
 #include "functionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 #include "IOmanip.H"
+#include "sphWallPressure.H"
 
 namespace Foam
 {
@@ -21,6 +22,7 @@ namespace functionObjects
 namespace
 {
 const Foam::wordList validFields({"p", "U", "rho"});
+const Foam::wordList wallMethods({"force", "fit"});
 }
 
 
@@ -32,7 +34,8 @@ Foam::functionObjects::sphProbes::sphProbes
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    warned_(false)
+    warned_(false),
+    wallForce_(true)
 {
     read(dict);
 }
@@ -53,6 +56,15 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
                 << exit(FatalIOError);
         }
     }
+    const word wall = dict.getOrDefault<word>("wallPressure", "force");
+    if (!wallMethods.found(wall))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown wallPressure '" << wall << "' for " << type() << ' '
+            << name() << ". Valid methods are " << wallMethods
+            << exit(FatalIOError);
+    }
+    wallForce_ = (wall == "force");
     files_.clear();
     return true;
 }
@@ -97,6 +109,11 @@ bool Foam::functionObjects::sphProbes::write()
     forAll(locations_, i)
     {
         values[i] = sphSampling::interpolate(*s, locations_[i]);
+        scalar p;
+        if (wallForce_ && sphWallPressure::atWall(*s, locations_[i], p))
+        {
+            values[i].p = p;
+        }
     }
 
     const unsigned w = IOstream::defaultPrecision() + 7;

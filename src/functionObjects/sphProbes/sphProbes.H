@@ -11,6 +11,13 @@ Description
     OpenFOAM's probes writes them: postProcessing/<name>/<startTime>/<field>
     with the probe locations in the header, then one line per sample.
 
+    The pressure at a point on a wall (within dx/2 of it) is what a
+    transducer there reads: the force of the water on the wall near the
+    point per wall area (sphWallPressure; wallPressure force, the default),
+    or, with wallPressure fit, the fluid pressure fitted to first order and
+    extrapolated to the wall (sphSampling). Away from walls both are the
+    kernel-weighted values of the particles.
+
     Usage, as for probes:
     \verbatim
     wallSensors
@@ -20,6 +27,7 @@ Description
         probeLocations  ((1.61 0.003 0.0025) (1.61 0.015 0.0025));
         writeControl    timeStep;
         writeInterval   1;
+        wallPressure    force;      // or fit; optional, default force
     }
     \endverbatim
 
@@ -47,6 +55,8 @@ class sphProbes
 {
     pointField locations_;
     bool warned_;
+    //- Pressure at wall points as the force on the wall (else the fit)
+    bool wallForce_;
     wordList fields_;
     HashPtrTable<OFstream> files_;
 

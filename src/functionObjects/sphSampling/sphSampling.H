@@ -20,15 +20,13 @@ Description
     min(1, sum_f V W/(1 - sum_b V W)), f the fluid and b the boundary
     particles.
 
-    A point at a wall (boundary particles within its kernel support, sum_b
-    V W > 0.1) is a pressure sensor: its pressure is the first-order fit of
-    the fluid pressure at the point itself (sphLinearFit, the fit the
-    modified dynamic boundaries use), that is the fluid's pressure
-    extrapolated linearly to the wall, not an average faded by the wall
-    layers (docs/method.md, section 12). The fit weighs the fluid particles
-    within 2h of the point with the kernel: the sensor it represents is a
-    kernel-weighted disc of radius 2h on the wall (2.8 dx in 2D, 3.5 dx in
-    3D with the default h).
+    Next to a wall (boundary particles within the kernel support of the
+    point, sum_b V W > 0.1) the pressure is the first-order fit of the
+    fluid pressure at the point itself (sphLinearFit, the fit the modified
+    dynamic boundaries use), not an average faded by the wall layers
+    (docs/method.md, section 12). sphProbes reads pressure on a wall as the
+    force on it per area instead (sphWallPressure), unless told to use
+    this fit.
 
 SourceFiles
     sphSampling.C

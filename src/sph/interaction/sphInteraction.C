@@ -8,6 +8,7 @@
 #include "sphFluidRates.H"
 #include "sphKernelTypes.H"
 #include "sphSpsStress.H"
+#include "ListOps.H"
 
 namespace Foam
 {
@@ -178,13 +179,14 @@ void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
 void Foam::sphInteraction::boundaryForces
 (
     const sphSystem& s,
+    const labelUList& particles,
     vectorField& force
 )
 {
     const sphParticles& F = s.fluid;
     const sphParticles& B = s.boundary;
-    const label nB = B.size();
-    force.setSize(nB);
+    const label n = particles.size();
+    force.setSize(n);
 
     withKernel
     (
@@ -202,8 +204,9 @@ void Foam::sphInteraction::boundaryForces
             };
 
             #pragma omp parallel for schedule(static)
-            for (label i = 0; i < nB; ++i)
+            for (label k = 0; k < n; ++k)
             {
+                const label i = particles[k];
                 vector f(Zero);
                 scalar maxMu = 0;
                 forPairsWithin
@@ -228,10 +231,20 @@ void Foam::sphInteraction::boundaryForces
                         }
                     }
                 );
-                force[i] = f;
+                force[k] = f;
             }
         }
     );
+}
+
+
+void Foam::sphInteraction::boundaryForces
+(
+    const sphSystem& s,
+    vectorField& force
+)
+{
+    boundaryForces(s, identity(s.boundary.size()), force);
 }
 
 

@@ -35,6 +35,14 @@ void computeRates(const sphSystem& s, sphRates& rates);
 //  viscosity, the reaction of the symmetric form)
 void boundaryForces(const sphSystem& s, vectorField& force);
 
+//- The same for the listed boundary particles only (force in list order)
+void boundaryForces
+(
+    const sphSystem& s,
+    const labelUList& particles,
+    vectorField& force
+);
+
 //- Kernel sums of each fluid particle over all particles: sum V_j W_ij,
 //  sum V_j grad W_ij and sum V_j (r_j - r_i) (x) grad_i W_ij (the discrete
 //  consistency conditions of docs/method.md, section 2), and the number of
