@@ -7,7 +7,7 @@
 # sphSurgeFront the tank width, sphToMesh the water volume; their VOF twins
 # in interFoam write the same files with the same answers.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 20
+plan 21
 
 case="$(prepareCase "$tutorials/hydrostaticTank" functionObjects)" || exit 1
 # Three wall patches, for the force on each
@@ -137,3 +137,10 @@ sed -i 's/fields          (p U rho);/fields          (p T);/' \
     "$c/system/controlDict"
 expectFailure "bad input: sphProbes with an unknown field" "$c" \
     "Unknown field 'T'" "sphProbes" "(p U rho)"
+
+c="$testRunDir/functionObjectsBadWallPressure"
+rm -rf "$c" && cp -r "$case" "$c" && rm -rf "$c"/0.[0-9]* "$c"/[1-9]*
+sed -i 's/fields          (p U rho);/fields          (p U rho); wallPressure mean;/' \
+    "$c/system/controlDict"
+expectFailure "bad input: sphProbes with an unknown wallPressure method" "$c" \
+    "Unknown wallPressure 'mean'" "sphProbes" "(force fit)"
