@@ -22,6 +22,7 @@ Description
 
 #include "fvCFD.H"
 #include "sphSolver.H"
+#include "sphTime.H"
 
 int main(int argc, char *argv[])
 {
@@ -39,7 +40,8 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
-    #include "createTime.H"
+    Info<< "Create time\n" << endl;
+    sphTime runTime(Time::controlDictName, args);
     #include "createMesh.H"
 
     const label maxSteps = args.getOrDefault<label>("maxSteps", -1);

@@ -10,7 +10,7 @@
 # on 2 threads restarted half-way writes what a 1-thread uninterrupted run
 # writes.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 21
+plan 27
 
 endTime=0.1
 halfTime=0.05
@@ -137,6 +137,58 @@ else
 fi
 sameResults "restart after SIGKILL equals an uninterrupted run bit for bit" \
     "$two" "$killed" $endTime
+
+# A latest time that a killed run left without its state (written last)
+# is passed over: startFrom latestTime continues from the time before it,
+# with a warning, and ends as the uninterrupted run
+cut="$(makeCase cutWrite $endTime)" || exit 1
+rm -rf "${cut:?}"/[0-9]*
+cp -r "$two"/0 "$two"/$halfTime "$two"/$endTime "$cut"/
+rm -f "$cut/$endTime/uniform/sphState"
+setEntry "$cut" system/controlDict startFrom latestTime
+check "restart with an incomplete latest time" runSolver "$cut"
+check "the incomplete time is passed over with a warning" \
+    grep -q "Time $endTime has no complete sphCloud" "$cut/log.sphFoam"
+sameResults "restart from the time before an incomplete one equals an uninterrupted run" \
+    "$two" "$cut" $endTime
+
+# OpenFOAM's stopAtWriteNowSignal: the signal makes the run write the
+# step it is in and end with status 0; continued, it ends as the
+# uninterrupted run (set to run ten times longer, so that the signal comes
+# before its end)
+signalled="$(makeCase signalled 1)" || exit 1
+cat >> "$signalled/system/controlDict" <<'EOF2'
+OptimisationSwitches
+{
+    stopAtWriteNowSignal 10;
+}
+EOF2
+OMP_NUM_THREADS=2 sphFoam -case "$signalled" > "$signalled/log.sphFoam" 2>&1 &
+pid=$!
+for i in $(seq 1 3000)
+do
+    grep -q "^Writing sphCloud at time $halfTime:" "$signalled/log.sphFoam" \
+        && break
+    sleep 0.01
+done
+kill -USR1 $pid 2> /dev/null
+wait $pid
+rc=$?
+stopped="$(grep "^Writing sphCloud at time" "$signalled/log.sphFoam" \
+    | tail -n 1 | sed 's/^Writing sphCloud at time \([^:]*\):.*/\1/')"
+if [ "$rc" -eq 0 ] && grep -qw "^End" "$signalled/log.sphFoam" \
+    && [ "$stopped" != "$halfTime" ] && [ "$stopped" != "$endTime" ]
+then
+    pass "stopAtWriteNowSignal: written at time $stopped, status 0"
+else
+    fail "stopAtWriteNowSignal: written at the signal, status 0" \
+        "status $rc, last write '$stopped'"
+fi
+setEntry "$signalled" system/controlDict startFrom latestTime
+setEntry "$signalled" system/controlDict endTime $endTime
+OMP_NUM_THREADS=2 check "run continued after the signal" runSolver "$signalled"
+sameResults "continued after the signal equals an uninterrupted run bit for bit" \
+    "$two" "$signalled" $endTime
 
 # The other models: each line an option set; the 1-thread uninterrupted run
 # against the 2-thread run restarted from its latest time

@@ -203,13 +203,42 @@ void Foam::sphStateIO::readBoundary(const fvMesh& mesh, sphParticles& boundary)
 
 void Foam::sphStateIO::writeState(const fvMesh& mesh, const dictionary& state)
 {
+    // Written last, beside its place and then renamed there: a time that
+    // has its state is complete (stateExists), whenever a run was killed
     const fullPrecision precision;
-    IOdictionary dict
+    const IOdictionary dict
     (
         stateIO(mesh, "uniform", "sphState", IOobject::NO_READ),
         state
     );
-    dict.regIOobject::write();
+    const fileName path = dict.objectPath();
+    const fileName tmp = path + ".tmp";
+    mkDir(path.path());
+    {
+        OFstream os(tmp);
+        dict.writeHeader(os);
+        dict.writeData(os);
+        IOobject::writeEndDivider(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << tmp << exit(FatalError);
+        }
+    }
+    if (!Foam::mv(tmp, path))
+    {
+        FatalErrorInFunction
+            << "Cannot rename " << tmp << " to " << path << exit(FatalError);
+    }
+}
+
+
+bool Foam::sphStateIO::stateExists(const fvMesh& mesh)
+{
+    return stateIO(mesh, "uniform", "sphState").typeHeaderOk<IOdictionary>
+    (
+        true
+    );
 }
 
 

@@ -64,6 +64,10 @@ namespace sphStateIO
     void writeState(const fvMesh& mesh, const dictionary& state);
     dictionary readState(const fvMesh& mesh);
 
+    //- Whether the current time has the run's state, which is written
+    //  last: then the time is complete
+    bool stateExists(const fvMesh& mesh);
+
     //- Write the boundary particles to <case>/VTK/<name>.vtk
     void writeBoundaryVTK
     (

@@ -6,6 +6,7 @@
 
 #include "sphSolver.H"
 #include "sphStateIO.H"
+#include "sphTime.H"
 #include "sphInteraction.H"
 #include "uniformDimensionedFields.H"
 #include "volFields.H"
@@ -148,6 +149,10 @@ Foam::sphSolver::sphSolver
     sphParticles boundary;
     scalar c0 = 0;
 
+    if (mode == startMode::restartOrSeed)
+    {
+        passOverIncompleteTime();
+    }
     const bool restarting =
         mode == startMode::restartOrSeed
      && sphStateIO::cloudExists(mesh, cloudName_);
@@ -205,6 +210,68 @@ Foam::sphSolver::sphSolver
 }
 
 
+Foam::scalar Foam::sphSolver::firstTimeOfCase() const
+{
+    scalar first = VGREAT;
+    for (const instant& t : runTime_.times())
+    {
+        if (t.name() != runTime_.constant())
+        {
+            first = min(first, t.value());
+        }
+    }
+    return first;
+}
+
+
+void Foam::sphSolver::passOverIncompleteTime()
+{
+    // A run killed while it wrote leaves its last time without the state,
+    // which is written last: startFrom latestTime then takes the latest
+    // complete time, and says so
+    const bool complete =
+        sphStateIO::cloudExists(mesh_, cloudName_)
+     && sphStateIO::stateExists(mesh_);
+    const scalar firstTime = firstTimeOfCase();
+    if
+    (
+        complete
+     || runTime_.value() <= firstTime + SMALL
+     || runTime_.controlDict().get<word>("startFrom") != "latestTime"
+    )
+    {
+        return;
+    }
+
+    const instant incomplete(runTime_.value(), runTime_.timeName());
+    const label incompleteIndex = runTime_.timeIndex();
+    const instantList times = runTime_.times();
+    for (label i = times.size() - 1; i >= 0; --i)
+    {
+        const instant& t = times[i];
+        if (t.name() == runTime_.constant() || t.value() >= incomplete.value())
+        {
+            continue;
+        }
+        runTime_.setTime(t, i);
+        if
+        (
+            sphStateIO::cloudExists(mesh_, cloudName_)
+         && sphStateIO::stateExists(mesh_)
+        )
+        {
+            WarningInFunction
+                << "Time " << incomplete.name() << " has no complete "
+                << cloudName_ << " and uniform/sphState (a write cut short):"
+                << " starting from time " << runTime_.timeName()
+                << ", the latest complete one" << endl;
+            return;
+        }
+    }
+    runTime_.setTime(incomplete, incompleteIndex);
+}
+
+
 void Foam::sphSolver::seed
 (
     sphParticles& fluid,
@@ -214,15 +281,7 @@ void Foam::sphSolver::seed
 {
     // Seeding only from the first time of the case: anything else is a
     // restart, which needs a cloud
-    const instantList times = runTime_.times();
-    scalar firstTime = VGREAT;
-    for (const instant& t : times)
-    {
-        if (t.name() != runTime_.constant())
-        {
-            firstTime = min(firstTime, t.value());
-        }
-    }
+    const scalar firstTime = firstTimeOfCase();
     if (runTime_.value() > firstTime + SMALL)
     {
         FatalErrorInFunction
@@ -422,6 +481,12 @@ void Foam::sphSolver::restart
 
     // The exact time (the folder name is rounded)
     runTime_.setTime(state.get<scalar>("time"), state.get<label>("timeIndex"));
+    // sphFoam's Time writes when the uninterrupted run would (sphToVTK
+    // reads with OpenFOAM's)
+    if (sphTime* t = dynamic_cast<sphTime*>(&runTime_))
+    {
+        t->setWriteOrigin(writeOrigin_);
+    }
 
     Info<< "Restart from " << cloudName_ << " at time " << runTime_.timeName()
         << ", step " << step_ << ": " << fluid.size() << " fluid particles"

@@ -79,6 +79,13 @@ class sphSolver
         static autoPtr<IOdictionary> readTransport(const Time& runTime);
 
         //- Fresh particles from the water of the start time
+        //- The first time of the case, the one seeding starts from
+        scalar firstTimeOfCase() const;
+
+        //- With startFrom latestTime, go back from a latest time that a
+        //  killed run left incomplete to the latest complete one
+        void passOverIncompleteTime();
+
         void seed(sphParticles& fluid, sphParticles& boundary, scalar& c0);
 
         void restart(sphParticles& fluid, sphParticles& boundary, scalar& c0);
