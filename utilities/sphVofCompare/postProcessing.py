@@ -1,17 +1,47 @@
 # sphFoam: weakly compressible SPH on OpenFOAM cases
 # SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 """Read the files of OpenFOAM probes and of the project's function objects."""
+import math
 import os
 import re
 
 
+def _time_folders(path):
+    """[(start time, file)]: the file in each start-time folder of its
+    function object (postProcessing/<name>/<startTime>/<file>), in time
+    order; a restarted run writes its rows into a folder of its own."""
+    folder, filename = os.path.split(path)
+    base, start = os.path.split(folder)
+    try:
+        float(start)
+    except ValueError:
+        return [(-math.inf, path)]
+    found = []
+    for d in os.listdir(base):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(base, d, filename)):
+            found.append((t, os.path.join(base, d, filename)))
+    return sorted(found) or [(-math.inf, path)]
+
+
 def _rows(path):
+    """Data lines, time first; over several start-time folders each one's
+    rows up to the start of the next (the restart's rows supersede the
+    rest of a run that went on after writing the time restarted from)."""
+    parts = _time_folders(path)
     rows = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            rows.append(line)
+    for k, (_, part) in enumerate(parts):
+        until = parts[k + 1][0] if k + 1 < len(parts) else math.inf
+        with open(part) as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                if float(line.split(None, 1)[0]) > until*(1 + 1e-12) + 1e-300:
+                    break
+                rows.append(line)
     return rows
 
 
