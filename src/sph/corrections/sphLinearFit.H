@@ -12,7 +12,8 @@ Description
     value f_x and gradient g_x that solve the moment equations
         sum_j V_j W_xj [1; e_j] [1; e_j]^T [f_x; h g_x] = sum_j V_j W_xj f_j [1; e_j]
     with e_j = (r_j - x)/h, a 4x4 symmetric system (the row of the empty
-    direction of a 2D case is the identity) solved with Eigen's LDLT. The
+    direction of a 2D case left out) solved with Eigen's closed-form
+    inverse of a small matrix. The
     fit reproduces any linear field exactly, on any particle set whose
     moment matrix is regular, including one-sided sets next to a wall. It
     is the mDBC ghost-node interpolation (English et al. 2021), the MLS
@@ -88,28 +89,75 @@ public:
         {
             return result{kind::dry, dryValue, Zero};
         }
-        Eigen::Matrix4d A(A_);
-        Eigen::Vector4d b(b_);
         if (emptyDir_ >= 0)
         {
-            const label k = emptyDir_ + 1;
-            A.row(k).setZero();
-            A.col(k).setZero();
-            A(k, k) = 1;
-            b(k) = 0;
-        }
-        const Eigen::LDLT<Eigen::Matrix4d> ldlt(A);
-        if (ldlt.info() == Eigen::Success && ldlt.rcond() >= minRcond)
-        {
-            const Eigen::Vector4d x = ldlt.solve(b);
-            return result
+            // The value and the two gradient components in the plane
+            label k[3] = {0, 0, 0};
+            for (label d = 0, n = 1; d < 3; ++d)
             {
-                kind::linear,
-                x(0),
-                vector(x(1)*invH_, x(2)*invH_, x(3)*invH_)
-            };
+                if (d != emptyDir_) k[n++] = d + 1;
+            }
+            Eigen::Matrix3d A;
+            Eigen::Vector3d b;
+            for (label r = 0; r < 3; ++r)
+            {
+                b(r) = b_(k[r]);
+                for (label c = 0; c < 3; ++c) A(r, c) = A_(k[r], k[c]);
+            }
+            Eigen::Vector3d x;
+            if (solveSmall(A, b, minRcond, x))
+            {
+                vector g(Zero);
+                g[k[1] - 1] = x(1)*invH_;
+                g[k[2] - 1] = x(2)*invH_;
+                return result{kind::linear, x(0), g};
+            }
+        }
+        else
+        {
+            Eigen::Vector4d x;
+            if (solveSmall(A_, b_, minRcond, x))
+            {
+                return result
+                {
+                    kind::linear,
+                    x(0),
+                    vector(x(1)*invH_, x(2)*invH_, x(3)*invH_)
+                };
+            }
         }
         return result{kind::shepard, b_(0)/s, Zero};
+    }
+
+private:
+
+    //- x = A^-1 b by Eigen's closed-form inverse of a small matrix, if the
+    //  reciprocal L1 condition number 1/(|A|_1 |A^-1|_1) is at least
+    //  minRcond
+    template<class Matrix, class Vector>
+    static bool solveSmall
+    (
+        const Matrix& A,
+        const Vector& b,
+        const scalar minRcond,
+        Vector& x
+    )
+    {
+        Matrix inv;
+        bool invertible = false;
+        A.computeInverseWithCheck(inv, invertible, 0);
+        if (!invertible)
+        {
+            return false;
+        }
+        const scalar norm = A.cwiseAbs().colwise().sum().maxCoeff();
+        const scalar invNorm = inv.cwiseAbs().colwise().sum().maxCoeff();
+        if (!(1/(norm*invNorm) >= minRcond))
+        {
+            return false;
+        }
+        x = inv*b;
+        return true;
     }
 };
 
