@@ -131,16 +131,21 @@ check "VOF function objects inactive in sphFoam" \
 runChecker "function objects" "$testLib/checkFunctionObjects.py" "$case" "$vof" \
     --depth 0.3 --width 0.5 --dx 0.01 --thickness 0.01
 
-c="$testRunDir/functionObjectsBadField"
-rm -rf "$c" && cp -r "$case" "$c" && rm -rf "$c"/0.[0-9]* "$c"/[1-9]*
-sed -i 's/fields          (p U rho);/fields          (p T);/' \
-    "$c/system/controlDict"
+# badProbes NAME SED: the case with its controlDict edited by SED
+badProbes()
+{
+    local c="$testRunDir/$1"
+    rm -rf "$c" && cp -r "$case" "$c" && rm -rf "$c"/0.[0-9]* "$c"/[1-9]*
+    sed -i "$2" "$c/system/controlDict"
+    echo "$c"
+}
+
+c="$(badProbes functionObjectsBadField \
+    's/fields          (p U rho);/fields          (p T);/')"
 expectFailure "bad input: sphProbes with an unknown field" "$c" \
     "Unknown field 'T'" "sphProbes" "(p U rho)"
 
-c="$testRunDir/functionObjectsBadWallPressure"
-rm -rf "$c" && cp -r "$case" "$c" && rm -rf "$c"/0.[0-9]* "$c"/[1-9]*
-sed -i 's/fields          (p U rho);/fields          (p U rho); wallPressure mean;/' \
-    "$c/system/controlDict"
+c="$(badProbes functionObjectsBadWallPressure \
+    's/fields          (p U rho);/fields          (p U rho); wallPressure mean;/')"
 expectFailure "bad input: sphProbes with an unknown wallPressure method" "$c" \
     "Unknown wallPressure 'mean'" "sphProbes" "(force fit)"

@@ -102,18 +102,25 @@ fi
 runChecker "binary cloud" "$testLib/checkSameCloud.py" "$two" "$binaryRun" \
     $endTime
 
+# waitForWrite CASE TIME: until the running solver has written TIME (30 s
+# at most)
+waitForWrite()
+{
+    local i
+    for i in $(seq 1 3000)
+    do
+        grep -q "^Writing sphCloud at time $2:" "$1/log.sphFoam" && return
+        sleep 0.01
+    done
+}
+
 # Killed with SIGKILL during the run (after its write at $halfTime s),
 # then restarted with startFrom latestTime: it continues from the last time
 # it wrote and ends as the uninterrupted run
 killed="$(makeCase killedRestart $endTime)" || exit 1
 sphFoam -case "$killed" > "$killed/log.sphFoam" 2>&1 &
 pid=$!
-for i in $(seq 1 3000)
-do
-    grep -q "^Writing sphCloud at time $halfTime:" "$killed/log.sphFoam" \
-        && break
-    sleep 0.01
-done
+waitForWrite "$killed" $halfTime
 kill -9 $pid 2> /dev/null
 wait $pid 2> /dev/null
 cp "$killed/log.sphFoam" "$killed/log.sphFoam.killed"
@@ -165,12 +172,7 @@ OptimisationSwitches
 EOF2
 OMP_NUM_THREADS=2 sphFoam -case "$signalled" > "$signalled/log.sphFoam" 2>&1 &
 pid=$!
-for i in $(seq 1 3000)
-do
-    grep -q "^Writing sphCloud at time $halfTime:" "$signalled/log.sphFoam" \
-        && break
-    sleep 0.01
-done
+waitForWrite "$signalled" $halfTime
 kill -USR1 $pid 2> /dev/null
 wait $pid
 rc=$?
