@@ -71,6 +71,41 @@ void dilate
 }
 
 
+
+Foam::polyMesh::cellDecomposition Foam::sphSeeding::pointLocation
+(
+    const polyMesh& mesh,
+    const bool report
+)
+{
+    // Face planes are exact for convex cells with flat faces (blockMesh
+    // boxes) and an order of magnitude faster; OpenFOAM's tet
+    // decomposition is exact for any polyhedron (snappyHexMesh's concave
+    // or warped cells)
+    labelHashSet concave;
+    labelHashSet warped;
+    mesh.checkConcaveCells(false, &concave);
+    mesh.checkFaceFlatness(false, 1 - 1e-9, &warped);
+    const label nConcave = returnReduce(concave.size(), sumOp<label>());
+    const label nWarped = returnReduce(warped.size(), sumOp<label>());
+    if (nConcave == 0 && nWarped == 0)
+    {
+        if (report)
+        {
+            Info<< "Points located in the mesh's cells by their face planes"
+                << " (convex cells, flat faces)" << endl;
+        }
+        return polyMesh::FACE_PLANES;
+    }
+    if (report)
+    {
+        Info<< "Points located in the mesh's cells by OpenFOAM's tet"
+            << " decomposition (" << nConcave << " concave cells, "
+            << nWarped << " warped faces)" << endl;
+    }
+    return polyMesh::CELL_TETS;
+}
+
 Foam::sphSeeding::sphSeeding
 (
     const fvMesh& mesh,
@@ -165,9 +200,7 @@ Foam::sphSeeding::sphSeeding
     mask.states.setSize(nPoints, sphDomainMask::OUTSIDE);
 
     // Cell of every lattice point
-    // Face planes: exact for the convex cells of blockMesh meshes, and much
-    // faster than the tet decomposition
-    meshSearch search(mesh, polyMesh::FACE_PLANES);
+    meshSearch search(mesh, pointLocation(mesh));
     const boundBox meshBox(mesh.points(), false);
     labelList cellOf(nPoints, -1);
     for (label k = 0; k < mask.n.z(); ++k)

@@ -37,6 +37,15 @@ class sphSeeding
 {
 public:
 
+    //- How points are located in the mesh's cells: face planes where every
+    //  cell is convex with flat faces, else the tet decomposition (said in
+    //  the log)
+    static polyMesh::cellDecomposition pointLocation
+    (
+        const polyMesh& mesh,
+        const bool report = true
+    );
+
     // Results
 
         //- 2 or 3

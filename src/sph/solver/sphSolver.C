@@ -98,7 +98,7 @@ Foam::sphSolver::sphSolver
     params_(properties_, transport_.get()),
     g_(Zero),
     nLayers_(params_.nBoundaryLayers(mesh.nSolutionD())),
-    search_(mesh, polyMesh::FACE_PLANES),
+    search_(mesh, sphSeeding::pointLocation(mesh, false)),
     formats_(runTime, params_.settings),
     cloudName_("sphCloud"),
     step_(0),
