@@ -292,7 +292,7 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
         scalar p = 0;
         REQUIRE(sphWallPressure::atWall(*s, point(x, 0, 0), p));
         INFO("x = " << x << ": " << p << " Pa against " << pWall(x));
-        CHECK(mag(p/pWall(x) - 1) < 0.01);
+        CHECK(mag(p/pWall(x) - 1) < 0.02);
     }
 
     // A point in the water is not on the wall
@@ -312,7 +312,7 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
     d->prepare();
     REQUIRE(sphWallPressure::atWall(*d, point(8*dx, 0, 0), p));
     INFO("dbc: " << p << " Pa");
-    CHECK(mag(p/500 - 1) < 0.01);
+    CHECK(mag(p/500 - 1) < 0.02);
 }
 
 

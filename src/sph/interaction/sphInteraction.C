@@ -203,6 +203,11 @@ void Foam::sphInteraction::boundaryForces
                 0.01*h*h
             };
 
+            const bool corrected =
+                s.models.kernelCorrection.active()
+             && s.Linv.size() == F.size();
+            const tensorField& Linv = s.Linv;
+
             #pragma omp parallel for schedule(static)
             for (label k = 0; k < n; ++k)
             {
@@ -225,9 +230,12 @@ void Foam::sphInteraction::boundaryForces
                                     vr, r2, B.c[i], F.c[j], B.rho[i],
                                     F.rho[j], maxMu
                                 );
+                            // The reaction of the fluid's force, whose
+                            // gradient the correction matrix L_j turns
+                            const vector g = corrected ? (Linv[j] & d) : d;
                             f -=
                                 (B.m[i]*F.m[j]*term
-                                *K.gradFactor(std::sqrt(r2)))*d;
+                                *K.gradFactor(std::sqrt(r2)))*g;
                         }
                     }
                 );

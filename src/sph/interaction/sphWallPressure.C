@@ -7,48 +7,7 @@
 #include "sphWallPressure.H"
 #include "sphInteraction.H"
 #include "DynamicList.H"
-#include "sphKernelTypes.H"
 
-namespace
-{
-
-//- Force per wall area of a uniform unit pressure on both sides of a plane
-//  wall, on the seeding lattice (fluid from dx/2 in front of it, boundary
-//  particles from dx/2 behind it): the discrete kernel sums make it a
-//  little below 1 (0.992 with the Wendland kernel at h = 1.41 dx in 2D)
-Foam::scalar latticeForce(const Foam::sphSystem& s)
-{
-    using namespace Foam;
-    const scalar dx = s.params.dx;
-    const scalar supp = s.kernel->support();
-    const label reach = label(supp/dx) + 1;
-    const label lateral = s.nDims == 3 ? reach : 0;
-    return withKernel
-    (
-        s.kernel(),
-        [&](const auto& K)
-        {
-            scalar sum = 0;
-            for (label a = 0; a <= reach; ++a)
-            for (label b = 0; b <= reach; ++b)
-            for (label i = -reach; i <= reach; ++i)
-            for (label j = -lateral; j <= lateral; ++j)
-            {
-                const scalar dn = (a + b + 1)*dx;
-                const scalar r =
-                    std::sqrt(dn*dn + scalar(i*i + j*j)*dx*dx);
-                if (r < supp)
-                {
-                    sum -= 2*K.gradFactor(r)*dn;
-                }
-            }
-            // Masses dx^nDims each, per column of area dx^(nDims - 1)
-            return sum*std::pow(dx, s.nDims + 1);
-        }
-    );
-}
-
-}
 
 bool Foam::sphWallPressure::atWall
 (
@@ -144,6 +103,6 @@ bool Foam::sphWallPressure::atWall
     {
         sum += weight[k]*(force[k] & n);
     }
-    p = sum/(latticeForce(s)*area);
+    p = sum/area;
     return true;
 }

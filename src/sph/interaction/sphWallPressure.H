@@ -17,12 +17,9 @@ Description
     the particles behind that wall (offset along n; corner particles and
     other walls left out) are weighed by w = 1 - s/dx, s the distance of
     their wall point from the point along the wall, and
-        p = sum_b w_b F_b.n / (c sum_first-layer w_b dx^(nDims-1)),
+        p = sum_b w_b F_b.n / sum_first-layer w_b dx^(nDims-1),
     the force per wall area interpolated linearly between the columns of
-    boundary particles, in 2D per unit depth as the particles are; c, the
-    force per area of a uniform unit pressure across a plane wall on the
-    seeding lattice (0.992 at h = 1.41 dx, Wendland, 2D), makes a uniform
-    pressure read exactly.
+    boundary particles, in 2D per unit depth as the particles are.
 
 SourceFiles
     sphWallPressure.C
