@@ -1,0 +1,60 @@
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+"""Seeding of tests/cases/cylinderTank3D (a snappyHexMesh mesh with a
+cylinder of radius R about the vertical axis through (cx, cy) standing in
+the water): no fluid particle inside the cylinder or outside the tank,
+fluid only where the water was set, a ring of boundary particles inside
+the cylinder's wall at every height of the water: PASS/FAIL lines."""
+import argparse
+import math
+import os
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+import numpy as np
+
+ap = argparse.ArgumentParser()
+ap.add_argument("case")
+ap.add_argument("--dx", type=float, default=0.01)
+ap.add_argument("--radius", type=float, default=0.05)
+ap.add_argument("--axis", type=float, nargs=2, default=(0.12, 0.1))
+ap.add_argument("--tank", type=float, nargs=3, default=(0.4, 0.2, 0.25))
+ap.add_argument("--water", type=float, nargs=2, default=(0.25, 0.15),
+                help="length (x) and depth (z) set by setFields")
+a = ap.parse_args()
+
+
+def report(name, ok, why=""):
+    print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
+
+
+vtkDir = os.path.join(a.case, "VTK")
+reader = vtk.vtkXMLPolyDataReader()
+reader.SetFileName(os.path.join(
+    vtkDir, [f for f in os.listdir(vtkDir) if f.endswith(".vtp")][0]))
+reader.Update()
+data = reader.GetOutput()
+x = vtk_to_numpy(data.GetPoints().GetData())
+kind = vtk_to_numpy(data.GetPointData().GetArray("type"))
+fluid, b = x[kind == 0], x[kind == 1]
+dx, R = a.dx, a.radius
+rf = np.hypot(fluid[:, 0] - a.axis[0], fluid[:, 1] - a.axis[1])
+rb = np.hypot(b[:, 0] - a.axis[0], b[:, 1] - a.axis[1])
+
+inside = int((rf < R - 0.5*dx).sum())
+report("no fluid particle inside the cylinder (%d of %d within R - dx/2;"
+       " nearest %.4f m from its axis, R = %.3f m)"
+       % (inside, len(fluid), rf.min(), R), inside == 0)
+outside = int(((fluid < 0) | (fluid > np.array(a.tank))).any(axis=1).sum())
+report("no fluid particle outside the tank (%d)" % outside, outside == 0)
+dry = int(((fluid[:, 0] > a.water[0] + dx)
+           | (fluid[:, 2] > a.water[1] + dx)).sum())
+report("fluid only where the water was set (%d beyond it by more than dx)"
+       % dry, dry == 0)
+levels = np.unique(np.round((fluid[:, 2] - 0.5*dx)/dx))
+ring = 2*math.pi*(R - 0.5*dx)/dx
+worst = min(int(((rb < R) & (rb > R - 3*dx)
+                 & (np.abs(b[:, 2] - (k + 0.5)*dx) < 0.5*dx)).sum())
+            for k in levels)
+report("boundary particles line the cylinder at each of the %d water levels"
+       " (at least %d per level, a ring of %.0f)" % (len(levels), worst, ring),
+       worst >= 0.8*ring)
