@@ -1,4 +1,7 @@
 #!/usr/bin/python3
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+#
 # sphFoam test case: writes constant/triSurface/cylinder.stl, a closed
 # cylinder of radius 0.05 m about the vertical axis through (0.12, 0.1),
 # from below the floor to above the lid (snappyHexMesh cuts it out)
