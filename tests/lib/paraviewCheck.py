@@ -11,7 +11,8 @@ import numpy as np
 from paraview import servermanager as sm
 from paraview.simple import (
     ColorBy, CreateRenderView, GetColorTransferFunction, OpenDataFile,
-    OpenFOAMReader, ResetCamera, SaveScreenshot, Show, XDMFReader)
+    OpenFOAMReader, ResetCamera, SaveScreenshot, Show, XDMFReader,
+    Xdmf3ReaderS)
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -74,7 +75,9 @@ def fluid_part(source):
 for label, source in (("pvd", OpenDataFile(os.path.join(case, "VTK",
                                                         "sphFoam.pvd"))),
                       ("xmf", XDMFReader(FileNames=[os.path.join(
-                          case, "sphFoam.xmf")]))):
+                          case, "sphFoam.xmf")])),
+                      ("xmf (Xdmf3 reader)", Xdmf3ReaderS(FileName=[
+                          os.path.join(case, "sphFoam.xmf")]))):
     times = list(source.TimestepValues)
     data, fluid = fluid_part(source)
     p = np.array(data.PointData["p"])[fluid]

@@ -7,7 +7,7 @@
 # cloud's values; and renders the particles in colours that match their
 # pressures. sphRender does it for users.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 12
+plan 13
 
 case="$(prepareCase "$tutorials/damBreak" paraview)" || exit 1
 foamDictionary -case "$case" -disableFunctionEntries -entry functions \

@@ -32,30 +32,33 @@ bool exists(const std::string& path)
 }
 
 
-//- A chunked, compressed 1D dataset in group
+//- A chunked, compressed dataset in group: values.size()/cols rows of
+//  cols values each
 template<class Value>
 void writeDataset
 (
     const hid_t group,
     const char* name,
     const hid_t type,
-    const std::vector<Value>& values
+    const std::vector<Value>& values,
+    const hsize_t cols = 1
 )
 {
-    const hsize_t n = values.size();
-    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hsize_t dims[2] = {values.size()/cols, cols};
+    const int rank = cols == 1 ? 1 : 2;
+    const hid_t space = H5Screate_simple(rank, dims, nullptr);
     const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
-    if (n > 0)
+    if (dims[0] > 0)
     {
-        const hsize_t chunk = std::min<hsize_t>(n, 65536);
-        H5Pset_chunk(props, 1, &chunk);
+        const hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), cols};
+        H5Pset_chunk(props, rank, chunk);
         H5Pset_shuffle(props);
         H5Pset_deflate(props, 4);
     }
     const hid_t set =
         H5Dcreate2(group, name, type, space, H5P_DEFAULT, props, H5P_DEFAULT);
     check(set >= 0, std::string("cannot create dataset ") + name);
-    if (n > 0)
+    if (dims[0] > 0)
     {
         check
         (
@@ -154,6 +157,18 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
     writeDataset(group, "x", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 0, 3));
     writeDataset(group, "y", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 1, 3));
     writeDataset(group, "z", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 2, 3));
+    // The positions once more as rows (x y z): what the .xmf's XYZ geometry
+    // reads, the one ParaView's Xdmf3 readers take (with X_Y_Z they read
+    // no points)
+    {
+        std::vector<double> xyz(3*total);
+        std::size_t k = 0;
+        for (const auto& s : sets)
+        {
+            for (std::size_t i = 0; i < 3*s.n; ++i) xyz[k++] = s.position[i];
+        }
+        writeDataset(group, "xyz", H5T_NATIVE_DOUBLE, xyz, 3);
+    }
     writeDataset(group, "Ux", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 0, 3));
     writeDataset(group, "Uy", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 1, 3));
     writeDataset(group, "Uz", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 2, 3));
@@ -246,9 +261,11 @@ void Foam::sphH5PartWriter::writeXdmf
                 << "    <Topology TopologyType=\"Polyvertex\""
                 << " NumberOfElements=\"" << s.n << "\""
                 << " NodesPerElement=\"1\"/>\n"
-                << "    <Geometry GeometryType=\"X_Y_Z\">\n";
-            item("x", "Float"); item("y", "Float"); item("z", "Float");
-            os  << "    </Geometry>\n";
+                << "    <Geometry GeometryType=\"XYZ\">\n"
+                << "      <DataItem Dimensions=\"" << s.n << " 3\""
+                << " NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                << h5File << ":/" << s.file << "/xyz</DataItem>\n"
+                << "    </Geometry>\n";
             for
             (
                 const char* name
