@@ -236,20 +236,35 @@ TEST_CASE("the corrected kernel gradient is exact for linear fields, next to a w
 }
 
 
+//- A wallBlock whose fluid has the pressure pressure(r), as a prepared
+//  system with the given settings
+template<class Pressure>
+autoPtr<sphSystem> wallWithPressure
+(
+    const sphParameters& params,
+    const scalar jitter,
+    const Pressure& pressure
+)
+{
+    wallBlock block(16, jitter);
+    const taitEquationOfState eos(rho0, 20, 7);
+    forAll(block.fluid.r, i)
+    {
+        block.fluid.rho[i] = eos.rho(pressure(block.fluid.r[i]));
+    }
+    autoPtr<sphSystem> s = makeSystem(params, std::move(block));
+    s->prepare();
+    return s;
+}
+
+
 TEST_CASE("mDBC extrapolates a linear fluid pressure to the wall particles exactly", "[boundary]")
 {
     const dictionary dict(sphTest::settings("dx 0.01; boundary mdbc;"));
     const sphParameters params(dict);
     const label n = 16;
-    wallBlock block(n, 0.4);
-    const taitEquationOfState eos(rho0, 20, 7);
     auto pLinear = [](const point& r) { return 800 + 300*r.x() - 2000*r.y(); };
-    forAll(block.fluid.r, i)
-    {
-        block.fluid.rho[i] = eos.rho(pLinear(block.fluid.r[i]));
-    }
-    autoPtr<sphSystem> s = makeSystem(params, std::move(block));
-    s->prepare();
+    autoPtr<sphSystem> s = wallWithPressure(params, 0.4, pLinear);
 
     // Boundary particles whose ghost node has fluid all around it
     const sphParticles& B = s->boundary;
@@ -275,17 +290,12 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
 {
     const dictionary dict(sphTest::settings("dx 0.01; boundary mdbc;"));
     const sphParameters params(dict);
-    const label n = 16;
-    wallBlock block(n, 0);
-    const taitEquationOfState eos(rho0, 20, 7);
     // Linear along the wall, uniform across it: the force per area follows
     auto pWall = [](const scalar x) { return 800 + 3000*x; };
-    forAll(block.fluid.r, i)
-    {
-        block.fluid.rho[i] = eos.rho(pWall(block.fluid.r[i].x()));
-    }
-    autoPtr<sphSystem> s = makeSystem(params, std::move(block));
-    s->prepare();
+    autoPtr<sphSystem> s = wallWithPressure
+    (
+        params, 0, [&](const point& r) { return pWall(r.x()); }
+    );
 
     for (const scalar x : {6.0*dx, 8.3*dx, 9.5*dx})
     {
@@ -303,13 +313,10 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
     // half only: what the wall feels is what the reading says
     const dictionary dbcDict(sphTest::settings("dx 0.01; boundary dbc;"));
     const sphParameters dbcParams(dbcDict);
-    wallBlock dbcBlock(n, 0);
-    forAll(dbcBlock.fluid.r, i)
-    {
-        dbcBlock.fluid.rho[i] = eos.rho(1000);
-    }
-    autoPtr<sphSystem> d = makeSystem(dbcParams, std::move(dbcBlock));
-    d->prepare();
+    autoPtr<sphSystem> d = wallWithPressure
+    (
+        dbcParams, 0, [](const point&) { return 1000.0; }
+    );
     REQUIRE(sphWallPressure::atWall(*d, point(8*dx, 0, 0), p));
     INFO("dbc: " << p << " Pa");
     CHECK(mag(p/500 - 1) < 0.02);
