@@ -111,10 +111,13 @@ Foam::label Foam::sphStateIO::writeCloud
     passiveParticleCloud cloud(mesh, cloudName, IDLList<passiveParticle>());
 
     label nMoved = 0;
+    // The particles are sorted by cell of the neighbour grid: the cell of
+    // the one before is where the search for the next starts
+    label seed = -1;
     forAll(fluid.r, i)
     {
         point p = fluid.r[i];
-        label celli = search.findCell(p);
+        label celli = search.findCell(p, seed);
         if (celli < 0)
         {
             // Just outside a wall: into the nearest cell, for the cloud only
@@ -132,6 +135,7 @@ Foam::label Foam::sphStateIO::writeCloud
             celli = nearest;
             ++nMoved;
         }
+        seed = celli;
         passiveParticle* pp = new passiveParticle(mesh, p, celli);
         pp->origId() = fluid.id[i];
         cloud.addParticle(pp);
