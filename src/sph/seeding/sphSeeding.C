@@ -74,8 +74,7 @@ void dilate
 
 Foam::polyMesh::cellDecomposition Foam::sphSeeding::pointLocation
 (
-    const polyMesh& mesh,
-    const bool report
+    const polyMesh& mesh
 )
 {
     // Face planes are exact for convex cells with flat faces (blockMesh
@@ -90,25 +89,20 @@ Foam::polyMesh::cellDecomposition Foam::sphSeeding::pointLocation
     const label nWarped = returnReduce(warped.size(), sumOp<label>());
     if (nConcave == 0 && nWarped == 0)
     {
-        if (report)
-        {
-            Info<< "Points located in the mesh's cells by their face planes"
-                << " (convex cells, flat faces)" << endl;
-        }
+        Info<< "Points located in the mesh's cells by their face planes"
+            << " (convex cells, flat faces)" << endl;
         return polyMesh::FACE_PLANES;
     }
-    if (report)
-    {
-        Info<< "Points located in the mesh's cells by OpenFOAM's tet"
-            << " decomposition (" << nConcave << " concave cells, "
-            << nWarped << " warped faces)" << endl;
-    }
+    Info<< "Points located in the mesh's cells by OpenFOAM's tet"
+        << " decomposition (" << nConcave << " concave cells, "
+        << nWarped << " warped faces)" << endl;
     return polyMesh::CELL_TETS;
 }
 
 Foam::sphSeeding::sphSeeding
 (
     const fvMesh& mesh,
+    const meshSearch& search,
     const dictionary& dict,
     const scalar dx,
     const label nLayers,
@@ -199,8 +193,8 @@ Foam::sphSeeding::sphSeeding
     const label nPoints = mask.size();
     mask.states.setSize(nPoints, sphDomainMask::OUTSIDE);
 
-    // Cell of every lattice point
-    meshSearch search(mesh, pointLocation(mesh));
+    // Cell of every lattice point, by the solver's search (one octree
+    // for the seeding and the cloud writes)
     const boundBox meshBox(mesh.points(), false);
     labelList cellOf(nPoints, -1);
     for (label k = 0; k < mask.n.z(); ++k)

@@ -28,6 +28,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "volFields.H"
+#include "meshSearch.H"
 #include "sphDomainMask.H"
 
 namespace Foam
@@ -40,11 +41,7 @@ public:
     //- How points are located in the mesh's cells: face planes where every
     //  cell is convex with flat faces, else the tet decomposition (said in
     //  the log)
-    static polyMesh::cellDecomposition pointLocation
-    (
-        const polyMesh& mesh,
-        const bool report = true
-    );
+    static polyMesh::cellDecomposition pointLocation(const polyMesh& mesh);
 
     // Results
 
@@ -76,10 +73,12 @@ public:
 
         //- Seed with nLayers boundary layers. alpha may be null: then only
         //  the boundary particles and the mask are made (a restart).
-        //  dict is the settings dictionary named in errors about dx.
+        //  dict is the settings dictionary named in errors about dx; search
+        //  locates the lattice points in the mesh (pointLocation).
         sphSeeding
         (
             const fvMesh& mesh,
+            const meshSearch& search,
             const dictionary& dict,
             const scalar dx,
             const label nLayers,

@@ -98,7 +98,7 @@ Foam::sphSolver::sphSolver
     params_(properties_, transport_.get()),
     g_(Zero),
     nLayers_(params_.nBoundaryLayers(mesh.nSolutionD())),
-    search_(mesh, sphSeeding::pointLocation(mesh, false)),
+    search_(mesh, sphSeeding::pointLocation(mesh)),
     formats_(runTime, params_.settings),
     cloudName_("sphCloud"),
     step_(0),
@@ -229,13 +229,16 @@ void Foam::sphSolver::passOverIncompleteTime()
     // A run killed while it wrote leaves its last time without the state,
     // which is written last: startFrom latestTime then takes the latest
     // complete time, and says so
-    const bool complete =
-        sphStateIO::cloudExists(mesh_, cloudName_)
-     && sphStateIO::stateExists(mesh_);
+    auto complete = [&]()
+    {
+        return
+            sphStateIO::cloudExists(mesh_, cloudName_)
+         && sphStateIO::stateExists(mesh_);
+    };
     const scalar firstTime = firstTimeOfCase();
     if
     (
-        complete
+        complete()
      || runTime_.value() <= firstTime + SMALL
      || runTime_.controlDict().get<word>("startFrom") != "latestTime"
     )
@@ -254,11 +257,7 @@ void Foam::sphSolver::passOverIncompleteTime()
             continue;
         }
         runTime_.setTime(t, i);
-        if
-        (
-            sphStateIO::cloudExists(mesh_, cloudName_)
-         && sphStateIO::stateExists(mesh_)
-        )
+        if (complete())
         {
             WarningInFunction
                 << "Time " << incomplete.name() << " has no complete "
@@ -324,7 +323,10 @@ void Foam::sphSolver::seed
 
     seeding_.reset
     (
-        new sphSeeding(mesh_, params_.dict(), params_.dx, nLayers_, &alpha)
+        new sphSeeding
+        (
+            mesh_, search_, params_.dict(), params_.dx, nLayers_, &alpha
+        )
     );
     const sphSeeding& S = seeding_();
     const scalar dx = params_.dx;
@@ -439,7 +441,10 @@ void Foam::sphSolver::restart
 
     seeding_.reset
     (
-        new sphSeeding(mesh_, params_.dict(), params_.dx, nLayers_, nullptr)
+        new sphSeeding
+        (
+            mesh_, search_, params_.dict(), params_.dx, nLayers_, nullptr
+        )
     );
 
     sphStateIO::readCloud(mesh_, cloudName_, fluid);
