@@ -10,7 +10,7 @@
 # on 2 threads restarted half-way writes what a 1-thread uninterrupted run
 # writes.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 27
+plan 28
 
 endTime=0.1
 halfTime=0.05
@@ -54,10 +54,28 @@ sameResults()
 
 one="$(makeCase threads1 $endTime)" || exit 1
 two="$(makeCase threads2 $endTime)" || exit 1
+# A wall probe on the floor under the water reads the force on the wall
+# from the start (the right wall's are dry until the front arrives)
+for c in "$one" "$two"
+do
+    setEntry "$c" system/controlDict functions/sensorsSPH/probeLocations \
+        "((0.05 0 0.0073) (0.584 0.01 0.0073))"
+done
 OMP_NUM_THREADS=1 check "1-thread run" runSolver "$one"
 OMP_NUM_THREADS=2 check "2-thread run" runSolver "$two"
 check "2-thread run uses 2 threads" grep -q "threads *2" "$two/log.sphFoam"
 sameResults "1 and 2 threads give identical files" "$one" "$two" $endTime
+floor="$(awk '!/^#/ { v = $2 } END { print v }' \
+    "$one/postProcessing/sensorsSPH/0/p" 2> /dev/null)"
+if diff -rq "$one/postProcessing" "$two/postProcessing" > /dev/null \
+    && awk -v p="$floor" 'BEGIN { exit !(p > 1000) }'
+then
+    pass "1 and 2 threads write identical function-object files (floor probe $floor Pa)"
+else
+    fail "1 and 2 threads write identical function-object files" \
+        "floor probe '$floor' Pa; $(diff -rq "$one/postProcessing" \
+            "$two/postProcessing" | head -n 3)"
+fi
 
 # restartRun NAME FORMAT: a run stopped half-way, then continued from its
 # latest time; prints the case directory
