@@ -31,7 +31,6 @@ int main(int argc, char *argv[])
         "Weakly compressible SPH solver for free-surface flows,"
         " run on an interFoam case"
     );
-    argList::noParallel();
     argList::addOption
     (
         "maxSteps",

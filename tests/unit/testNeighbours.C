@@ -39,10 +39,28 @@ TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
         cellLinkedList cells(boundBox(lo, hi), support);
         cells.build(p);
 
-        // Sorted by cell, and still the same particles
+        // Sorted by cell, by id within a cell, and still the same particles
         for (label i = 1; i < n; ++i)
         {
             REQUIRE(p.cell[i - 1] <= p.cell[i]);
+            if (p.cell[i - 1] == p.cell[i])
+            {
+                REQUIRE(p.id[i - 1] < p.id[i]);
+            }
+        }
+
+        // The order does not depend on the order before (what ranks with
+        // different histories rely on): reversed, the same order again
+        {
+            sphParticles q(p);
+            labelList reversed(n);
+            forAll(reversed, i)
+            {
+                reversed[i] = n - 1 - i;
+            }
+            q.reorder(reversed);
+            cells.build(q);
+            REQUIRE(q.id == p.id);
         }
 
         label pairs = 0;

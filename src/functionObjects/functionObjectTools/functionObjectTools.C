@@ -7,6 +7,16 @@
 #include "functionObjectTools.H"
 #include "OSspecific.H"
 
+void Foam::functionObjectTools::sumOverRanks(scalarField& values)
+{
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(values, plusEqOp<scalar>());
+        Pstream::listCombineScatter(values);
+    }
+}
+
+
 Foam::autoPtr<Foam::OFstream> Foam::functionObjectTools::newFile
 (
     const functionObject& fo,
@@ -19,6 +29,12 @@ Foam::autoPtr<Foam::OFstream> Foam::functionObjectTools::newFile
         time.globalPath()/functionObject::outputPrefix/fo.name()
        /time.timeName(time.startTime().value())
     );
+    // In parallel the master writes; the other ranks take part in the
+    // sampling (collective) and write into the void
+    if (!Pstream::master())
+    {
+        return autoPtr<OFstream>(new OFstream("/dev/null"));
+    }
     mkDir(dir);
     return autoPtr<OFstream>(new OFstream(dir/file));
 }

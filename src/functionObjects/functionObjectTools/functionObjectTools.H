@@ -28,13 +28,18 @@ namespace Foam
 {
 namespace functionObjectTools
 {
-    //- A new file postProcessing/<fo name>/<startTime>/<file>
+    //- A new file postProcessing/<fo name>/<startTime>/<file> (on the
+    //  master; a sink on the other ranks of a parallel run)
     autoPtr<OFstream> newFile
     (
         const functionObject& fo,
         const Time& time,
         const word& file
     );
+
+    //- In parallel: each entry summed over the ranks, into every rank's
+    //  list. Exact where one rank holds a value and the others zero.
+    void sumOverRanks(scalarField& values);
 
     //- The volume fraction field, or nullptr (said once, through warned)
     const volScalarField* findAlpha

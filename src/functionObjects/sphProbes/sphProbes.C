@@ -105,9 +105,16 @@ bool Foam::functionObjects::sphProbes::write()
         openFiles();
     }
 
-    List<sphSampling::sample> values(locations_.size());
+    List<sphSampling::sample> values
+    (
+        locations_.size(), sphSampling::sample{0, 0, Zero, 0}
+    );
     forAll(locations_, i)
     {
+        if (!sphSampling::evaluates(*s, locations_[i]))
+        {
+            continue;
+        }
         values[i] = sphSampling::interpolate(*s, locations_[i]);
         scalar p;
         if (wallForce_ && sphWallPressure::atWall(*s, locations_[i], p))
@@ -115,6 +122,7 @@ bool Foam::functionObjects::sphProbes::write()
             values[i].p = p;
         }
     }
+    sphSampling::share(values);
 
     const unsigned w = IOstream::defaultPrecision() + 7;
     for (const word& f : fields_)

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphSampling.H"
+#include "functionObjectTools.H"
 #include "sphSystemObject.H"
 #include "sphKernelTypes.H"
 #include "sphPairWalk.H"
@@ -95,6 +96,44 @@ Foam::sphSampling::sample Foam::sphSampling::interpolate
         }
     }
     return v;
+}
+
+
+bool Foam::sphSampling::evaluates(const sphSystem& s, const point& x)
+{
+    return
+        !s.decomposition
+     || s.decomposition->owner(x) == Pstream::myProcNo();
+}
+
+
+
+
+
+void Foam::sphSampling::share(List<sample>& values)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    constexpr label width = 6;
+    scalarField packed(width*values.size());
+    forAll(values, i)
+    {
+        const sample& v = values[i];
+        const scalar items[width] =
+            {v.waterFraction, v.p, v.U.x(), v.U.y(), v.U.z(), v.rho};
+        for (label k = 0; k < width; ++k)
+        {
+            packed[width*i + k] = items[k];
+        }
+    }
+    functionObjectTools::sumOverRanks(packed);
+    forAll(values, i)
+    {
+        const scalar* v = &packed[width*i];
+        values[i] = sample{v[0], v[1], vector(v[2], v[3], v[4]), v[5]};
+    }
 }
 
 

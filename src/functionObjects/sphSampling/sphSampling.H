@@ -64,6 +64,16 @@ namespace sphSampling
     //- Values at point x
     sample interpolate(const sphSystem& s, const point& x);
 
+    //- Whether this rank evaluates samples at x: the rank owning x's
+    //  cell of the neighbour grid, whose particles and halos hold every
+    //  neighbour of x (always in serial)
+    bool evaluates(const sphSystem& s, const point& x);
+
+    //- In parallel: every rank's values, each set on the one rank that
+    //  evaluated it and zero elsewhere, summed into every rank's list
+    //  (exact: the other terms are zeros)
+    void share(List<sample>& values);
+
     //- Thickness of a 2D mesh along its empty direction (1 in 3D): what
     //  per-unit-depth SPH sums are multiplied by to compare with OpenFOAM's
     //  integrals over the mesh

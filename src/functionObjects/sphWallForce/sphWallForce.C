@@ -74,11 +74,12 @@ bool Foam::functionObjects::sphWallForce::write()
     vector total(Zero);
     forAll(F, i)
     {
-        if (patches_.found(s->boundary.patch[i]))
+        if (!s->boundary.halo[i] && patches_.found(s->boundary.patch[i]))
         {
             total += F[i];
         }
     }
+    reduce(total, sumOp<vector>());
     total *= sphSampling::depth(mesh_);
 
     if (!file_)

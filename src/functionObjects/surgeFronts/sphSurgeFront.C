@@ -40,22 +40,30 @@ bool Foam::functionObjects::sphSurgeFront::front(scalar& position)
         return false;
     }
     // Furthest first, down to the first particle that is not a droplet
+    // (this rank's particles: a halo's neighbours are not all here; the
+    // front is the furthest over the ranks)
     const pointField& r = s->fluid.r;
-    std::vector<std::pair<scalar, label>> order(r.size());
+    std::vector<std::pair<scalar, label>> order;
+    order.reserve(r.size());
     forAll(r, i)
     {
-        order[i] = {-(r[i] & direction_), i};
+        if (!s->fluid.halo[i])
+        {
+            order.push_back({-(r[i] & direction_), i});
+        }
     }
     std::sort(order.begin(), order.end());
 
     position = -GREAT;
     for (const auto& candidate : order)
     {
-        if (sphSampling::interpolate(*s, r[candidate.second]).waterFraction >= 0.45)
+        const point& x = r[candidate.second];
+        if (sphSampling::interpolate(*s, x).waterFraction >= 0.45)
         {
             position = -candidate.first + 0.5*s->params.dx;
             break;
         }
     }
+    reduce(position, maxOp<scalar>());
     return true;
 }

@@ -42,5 +42,8 @@ Foam::scalar Foam::functionObjects::sphInterfaceHeight::waterFraction
     const point& x
 ) const
 {
-    return sphSampling::interpolate(*system_, x).waterFraction;
+    return
+        sphSampling::evaluates(*system_, x)
+      ? sphSampling::interpolate(*system_, x).waterFraction
+      : 0;
 }

@@ -139,6 +139,21 @@ bool Foam::functionObjects::waterGauge::write()
     height << time_.timeOutputValue();
     position << time_.timeOutputValue();
 
+    // Every point's fraction from the one rank that has it (zero on the
+    // others), then summed along each line in order: the same on any
+    // number of ranks
+    scalarField fraction(locations_.size()*nPoints_);
+    forAll(locations_, i)
+    {
+        const vector line = upper_[i] - lower_[i];
+        for (label k = 0; k < nPoints_; ++k)
+        {
+            fraction[i*nPoints_ + k] =
+                waterFraction(lower_[i] + ((k + 0.5)/nPoints_)*line);
+        }
+    }
+    functionObjectTools::sumOverRanks(fraction);
+
     forAll(locations_, i)
     {
         const vector line = upper_[i] - lower_[i];
@@ -146,7 +161,7 @@ bool Foam::functionObjects::waterGauge::write()
         scalar hB = 0;
         for (label k = 0; k < nPoints_; ++k)
         {
-            hB += waterFraction(lower_[i] + ((k + 0.5)/nPoints_)*line);
+            hB += fraction[i*nPoints_ + k];
         }
         hB *= length/nPoints_;
         const scalar hL = hB - ((locations_[i] - lower_[i]) & up_);

@@ -71,8 +71,10 @@ protected:
 
         meshSearch search_;
 
-        //- Water fraction at x, or false if this run has no such data
+        //- Whether this run has the data (else the gauge is inactive)
         virtual bool ready() = 0;
+        //- Water fraction at x; in parallel 0 on every rank but the one
+        //  that has x
         virtual scalar waterFraction(const point& x) const = 0;
 
 public:

@@ -360,12 +360,17 @@ void fluidRates
             rates.diffusionDiagonal[i] = diagi;
         }
 
+        // A halo particle's neighbours are not all here: its rates are
+        // only kept until its owner's arrive
         const scalar magA = mag(a);
-        if (magA > 0)
+        if (!F.halo[i])
         {
-            dtForce = min(dtForce, std::sqrt(h/magA));
+            if (magA > 0)
+            {
+                dtForce = min(dtForce, std::sqrt(h/magA));
+            }
+            dtViscous = min(dtViscous, h/(ci + maxMui));
         }
-        dtViscous = min(dtViscous, h/(ci + maxMui));
     }
 
     rates.dtForce = dtForce;

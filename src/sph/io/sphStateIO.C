@@ -10,6 +10,9 @@
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "ListListOps.H"
+#include "Map.H"
+#include "Pstream.H"
 
 namespace
 {
@@ -157,10 +160,16 @@ Foam::label Foam::sphStateIO::writeCloud
 
 bool Foam::sphStateIO::cloudExists(const fvMesh& mesh, const word& cloudName)
 {
-    return cloudFieldIO(mesh, cloudName, "position").typeHeaderOk
-    <
-        IOField<vector>
-    >(true);
+    // On any rank: a decomposed cloud has no files where a rank has no
+    // particles
+    return returnReduce
+    (
+        cloudFieldIO(mesh, cloudName, "position").typeHeaderOk
+        <
+            IOField<vector>
+        >(true),
+        orOp<bool>()
+    );
 }
 
 
@@ -171,8 +180,21 @@ void Foam::sphStateIO::readCloud
     sphParticles& fluid
 )
 {
-    vectorField r(readField<vector>(cloudFieldIO(mesh, cloudName, "position"), -1));
+    IOobject positionIO(cloudFieldIO(mesh, cloudName, "position"));
+    if (!positionIO.typeHeaderOk<IOField<vector>>(true))
+    {
+        // This rank's part of a decomposed cloud is empty
+        fluid.setSize(0);
+        return;
+    }
+    vectorField r(readField<vector>(positionIO, -1));
     const label n = r.size();
+    if (n == 0)
+    {
+        // (OpenFOAM writes no origId of an empty cloud)
+        fluid.setSize(0);
+        return;
+    }
     fluid.setSize(n);
     fluid.r = r;
     fluid.u = readField<vector>(cloudFieldIO(mesh, cloudName, "U"), n);
@@ -191,17 +213,89 @@ void Foam::sphStateIO::writeBoundary
     const sphParticles& boundary
 )
 {
+    // Every boundary particle by id, from the ranks that own them, written
+    // by every rank: a decomposed or reconstructed time has them all
+    const label me = Pstream::myProcNo();
+    List<labelList> ids(Pstream::nProcs());
+    List<scalarField> rhos(Pstream::nProcs()), rhoPrevs(Pstream::nProcs());
+    DynamicList<label> mine(boundary.size());
+    forAll(boundary.halo, i)
+    {
+        if (!boundary.halo[i])
+        {
+            mine.append(i);
+        }
+    }
+    ids[me] = labelList(UIndirectList<label>(boundary.id, mine));
+    rhos[me] = scalarField(UIndirectList<scalar>(boundary.rho, mine));
+    rhoPrevs[me] = scalarField(UIndirectList<scalar>(boundary.rhoPrev, mine));
+    if (Pstream::parRun())
+    {
+        Pstream::gatherList(ids);
+        Pstream::scatterList(ids);
+        Pstream::gatherList(rhos);
+        Pstream::scatterList(rhos);
+        Pstream::gatherList(rhoPrevs);
+        Pstream::scatterList(rhoPrevs);
+    }
+    const labelList id(ListListOps::combine<labelList>(ids, accessOp<labelList>()));
+    const scalarField rho
+    (
+        ListListOps::combine<scalarField>(rhos, accessOp<scalarField>())
+    );
+    const scalarField rhoPrev
+    (
+        ListListOps::combine<scalarField>(rhoPrevs, accessOp<scalarField>())
+    );
+    const labelList order(sortedOrder(id));
+
     const fullPrecision precision;
-    writeField(boundaryFieldIO(mesh, "rho"), boundary.rho);
-    writeField(boundaryFieldIO(mesh, "rhoPrev"), boundary.rhoPrev);
+    writeField
+    (
+        boundaryFieldIO(mesh, "id"), labelList(UIndirectList<label>(id, order))
+    );
+    writeField
+    (
+        boundaryFieldIO(mesh, "rho"),
+        scalarField(UIndirectList<scalar>(rho, order))
+    );
+    writeField
+    (
+        boundaryFieldIO(mesh, "rhoPrev"),
+        scalarField(UIndirectList<scalar>(rhoPrev, order))
+    );
 }
 
 
 void Foam::sphStateIO::readBoundary(const fvMesh& mesh, sphParticles& boundary)
 {
-    const label n = boundary.size();
-    boundary.rho = readField<scalar>(boundaryFieldIO(mesh, "rho"), n);
-    boundary.rhoPrev = readField<scalar>(boundaryFieldIO(mesh, "rhoPrev"), n);
+    const labelList id(readField<label>(boundaryFieldIO(mesh, "id"), -1));
+    const label n = id.size();
+    const scalarField rho(readField<scalar>(boundaryFieldIO(mesh, "rho"), n));
+    const scalarField rhoPrev
+    (
+        readField<scalar>(boundaryFieldIO(mesh, "rhoPrev"), n)
+    );
+    Map<label> index(2*n);
+    forAll(id, k)
+    {
+        index.insert(id[k], k);
+    }
+    forAll(boundary.id, i)
+    {
+        const auto iter = index.cfind(boundary.id[i]);
+        if (!iter.found())
+        {
+            FatalErrorInFunction
+                << "Boundary particle " << boundary.id[i] << " at "
+                << boundary.r[i] << " is not in "
+                << boundaryFieldIO(mesh, "id").objectPath()
+                << ": mesh or sphProperties changed since it was written"
+                << exit(FatalError);
+        }
+        boundary.rho[i] = rho[*iter];
+        boundary.rhoPrev[i] = rhoPrev[*iter];
+    }
 }
 
 

@@ -56,7 +56,9 @@ namespace sphStateIO
         sphParticles& fluid
     );
 
-    //- Write and read the boundary densities at the current time
+    //- Write the densities of the boundary particles at the current time,
+    //  every one (in parallel from all ranks) by id; read them by id
+    //  into the given boundary particles
     void writeBoundary(const fvMesh& mesh, const sphParticles& boundary);
     void readBoundary(const fvMesh& mesh, sphParticles& boundary);
 

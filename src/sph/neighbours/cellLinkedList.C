@@ -40,7 +40,7 @@ void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
         cell[i] = cellIndex(particles.r[i]);
     }
 
-    // Counting sort (stable): cellStart holds the cell offsets
+    // Counting sort: cellStart holds the cell offsets
     cellStart_ = 0;
     for (label i = 0; i < n; ++i)
     {
@@ -58,12 +58,36 @@ void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
 
     labelList next(SubList<label>(cellStart_, nCells_));
     labelList newToOld(n);
-    bool sorted = true;
     for (label i = 0; i < n; ++i)
     {
-        const label k = next[cell[i]]++;
-        newToOld[k] = i;
-        sorted = sorted && (k == i);
+        newToOld[next[cell[i]]++] = i;
+    }
+
+    // Within a cell by id: the order, and so every sum over neighbours,
+    // is a function of the positions and ids alone, not of the history
+    // (the same on any number of ranks, which hold different histories).
+    // Insertion sort: a cell holds a few particles, mostly in order.
+    const labelList& id = particles.id;
+    for (label c = 0; c < nCells_; ++c)
+    {
+        label* first = newToOld.begin() + cellStart_[c];
+        label* last = newToOld.begin() + cellStart_[c + 1];
+        for (label* a = first + 1; a < last; ++a)
+        {
+            const label moved = *a;
+            label* b = a;
+            for (; b > first && id[*(b - 1)] > id[moved]; --b)
+            {
+                *b = *(b - 1);
+            }
+            *b = moved;
+        }
+    }
+
+    bool sorted = true;
+    for (label i = 0; i < n && sorted; ++i)
+    {
+        sorted = (newToOld[i] == i);
     }
 
     if (!sorted)

@@ -9,11 +9,12 @@ Class
 Description
     Cell-linked list for the neighbour search: a uniform grid of cells no
     smaller than the kernel support over a fixed box. build() sorts the
-    particles by cell (stable counting sort, x fastest) so that the
-    particles of a row of three neighbouring cells are contiguous, and the
-    neighbours of a particle are visited as 3 (2D) or 9 (3D) contiguous
-    ranges. The visiting order is fixed by the particle order, so sums do
-    not depend on the number of threads.
+    particles by cell (counting sort, x fastest), and by id within a cell,
+    so that the particles of a row of three neighbouring cells are
+    contiguous, and the neighbours of a particle are visited as 3 (2D) or
+    9 (3D) contiguous ranges. The visiting order depends only on the
+    positions and ids, so sums do not depend on the number of threads or
+    ranks, nor on the history.
 
 SourceFiles
     cellLinkedList.C

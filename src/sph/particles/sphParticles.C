@@ -37,6 +37,7 @@ void Foam::sphParticles::setSize(const label n)
     m.setSize(n);
     id.setSize(n);
     patch.setSize(n, -1);
+    halo.setSize(n, 0);
     p.setSize(n);
     pOverRho2.setSize(n);
     c.setSize(n);
@@ -54,6 +55,7 @@ void Foam::sphParticles::reorder(const labelUList& newToOld)
     reorderField(m, newToOld);
     reorderField(id, newToOld);
     reorderField(patch, newToOld);
+    reorderField(halo, newToOld);
     reorderField(wallPoint, newToOld);
     // Derived arrays are recomputed before use; keep the sizes right
     p.setSize(newToOld.size());

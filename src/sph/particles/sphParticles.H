@@ -45,6 +45,10 @@ public:
         //- Boundary particles: the wall patch they stand behind
         labelList patch;
 
+        //- 1 for a copy of a particle another rank owns (a halo particle
+        //  of a parallel run: its neighbours are not all here, so its
+        //  rates are not used), 0 for a particle of this rank
+        List<char> halo;
         //- Boundary particles: the nearest point of the wall faces (for
         //  the modified dynamic boundaries). Not sized by setSize; an
         //  empty list stays empty when reordered.
@@ -74,7 +78,9 @@ public:
         //- Bytes held per particle by the arrays above
         static constexpr label bytesPerParticle()
         {
-            return 3*sizeof(vector) + 7*sizeof(scalar) + 3*sizeof(label);
+            return
+                3*sizeof(vector) + 7*sizeof(scalar) + 3*sizeof(label)
+              + sizeof(char);
         }
 };
 

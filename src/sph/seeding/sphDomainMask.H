@@ -57,6 +57,12 @@ public:
         );
     }
 
+    //- Centre of voxel idx
+    point centre(const label idx) const
+    {
+        return centre(idx % n.x(), (idx/n.x()) % n.y(), idx/(n.x()*n.y()));
+    }
+
     //- Whether p lies beyond the lattice or in an outside voxel
     bool outside(const point& p) const
     {

@@ -36,6 +36,50 @@ double availableMemory()
 }
 
 
+//- The nearest wall face (and open face) of a lattice point; combined
+//  over ranks: the nearest wall, the lower rank's on a tie (ranks are
+//  combined in order)
+struct nearestWall
+{
+    Foam::scalar dWall2 = Foam::VGREAT;
+    Foam::scalar dOpen2 = Foam::VGREAT;
+    Foam::point wallPoint = Foam::Zero;
+    Foam::label patch = -1;
+
+    struct combine
+    {
+        void operator()(nearestWall& x, const nearestWall& y) const
+        {
+            if (y.dWall2 < x.dWall2)
+            {
+                x.dWall2 = y.dWall2;
+                x.wallPoint = y.wallPoint;
+                x.patch = y.patch;
+            }
+            x.dOpen2 = Foam::min(x.dOpen2, y.dOpen2);
+        }
+    };
+
+    // (OpenFOAM's list output tests for uniform lists)
+    bool operator==(const nearestWall& o) const
+    {
+        return
+            dWall2 == o.dWall2 && dOpen2 == o.dOpen2
+         && wallPoint == o.wallPoint && patch == o.patch;
+    }
+    bool operator!=(const nearestWall& o) const { return !(*this == o); }
+};
+
+Foam::Ostream& operator<<(Foam::Ostream& os, const nearestWall& w)
+{
+    return os << w.dWall2 << w.dOpen2 << w.wallPoint << w.patch;
+}
+
+Foam::Istream& operator>>(Foam::Istream& is, nearestWall& w)
+{
+    return is >> w.dWall2 >> w.dOpen2 >> w.wallPoint >> w.patch;
+}
+
 //- Dilate a lattice mask by k voxels along direction d (a running max)
 void dilate
 (
@@ -112,7 +156,8 @@ Foam::sphSeeding::sphSeeding
     nDims(mesh.nSolutionD()),
     emptyDir(-1),
     depth(1),
-    waterVolume(0)
+    waterVolume(0),
+    dx_(dx)
 {
     if (nDims < 2)
     {
@@ -216,10 +261,23 @@ Foam::sphSeeding::sphSeeding
         cellOf[mask.index(i, j, k)] = celli;
     }
 
+    // The rank holding each lattice point (the highest where two do):
+    // every rank sees the whole domain's lattice, so the boundary
+    // particles and the mask are the same on every rank as in serial
+    latticeRank.setSize(nPoints);
+    forAll(latticeRank, idx)
+    {
+        latticeRank[idx] = cellOf[idx] >= 0 ? Pstream::myProcNo() : -1;
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(latticeRank, maxEqOp<label>());
+        Pstream::listCombineScatter(latticeRank);
+    }
     List<char> inside(nPoints);
     forAll(inside, idx)
     {
-        inside[idx] = cellOf[idx] >= 0;
+        inside[idx] = latticeRank[idx] >= 0;
     }
 
     // Outside points within nLayers of the inside (Chebyshev distance, so
@@ -279,60 +337,117 @@ Foam::sphSeeding::sphSeeding
     }
     const scalar searchRadius2 = sqr((nLayers + 1)*dx)*nDims;
 
+    // The nearest wall and open faces of the lattice points near a wall,
+    // among this rank's faces; in parallel the nearest over all ranks
+    DynamicList<label> nearWallPoints;
+    forAll(inside, idx)
+    {
+        if (inside[idx] ? nearOutside[idx] : nearInside[idx])
+        {
+            nearWallPoints.append(idx);
+        }
+    }
+    List<nearestWall> nearest(nearWallPoints.size());
+    forAll(nearWallPoints, n)
+    {
+        const point p = mask.centre(nearWallPoints[n]);
+        nearestWall& w = nearest[n];
+        const pointIndexHit wall =
+            wallFaces.empty()
+          ? pointIndexHit()
+          : wallTree.findNearest(p, searchRadius2);
+        const pointIndexHit open =
+            openFaces.empty()
+          ? pointIndexHit()
+          : openTree.findNearest(p, searchRadius2);
+        if (wall.hit())
+        {
+            w.dWall2 = magSqr(wall.hitPoint() - p);
+            w.wallPoint = wall.hitPoint();
+            w.patch = wallFacePatch[wall.index()];
+        }
+        if (open.hit())
+        {
+            w.dOpen2 = magSqr(open.hitPoint() - p);
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(nearest, nearestWall::combine());
+        Pstream::listCombineScatter(nearest);
+    }
+
+    forAll(inside, idx)
+    {
+        mask.states[idx] =
+            inside[idx] ? sphDomainMask::INSIDE : sphDomainMask::OUTSIDE;
+    }
     DynamicList<point> boundary;
     DynamicList<label> boundaryPatch;
     DynamicList<point> boundaryWallPoint;
+    DynamicList<label> boundaryId;
+    forAll(nearWallPoints, n)
+    {
+        const label idx = nearWallPoints[n];
+        const nearestWall& w = nearest[n];
+        if (min(w.dWall2, w.dOpen2) < halfDiag2)
+        {
+            mask.states[idx] = sphDomainMask::CUT;
+        }
+        if (!inside[idx] && w.patch >= 0 && w.dWall2 < w.dOpen2*(1 - 1e-9))
+        {
+            boundary.append(mask.centre(idx));
+            boundaryPatch.append(w.patch);
+            boundaryWallPoint.append(w.wallPoint);
+            boundaryId.append(idx);
+        }
+    }
+
+    // Fluid where this rank holds the lattice point (once over all ranks)
     DynamicList<point> fluid;
+    DynamicList<label> fluidId;
     labelVector fluidMin(labelMax, labelMax, labelMax);
     labelVector fluidMax(-1, -1, -1);
-
-    for (label k = 0; k < mask.n.z(); ++k)
+    for (label k = 0; alpha && k < mask.n.z(); ++k)
     for (label j = 0; j < mask.n.y(); ++j)
     for (label i = 0; i < mask.n.x(); ++i)
     {
         const label idx = mask.index(i, j, k);
-        const point p = mask.centre(i, j, k);
-        const bool in = inside[idx];
-        const bool nearWall = in ? nearOutside[idx] : nearInside[idx];
-
-        char state = in ? sphDomainMask::INSIDE : sphDomainMask::OUTSIDE;
-        if (nearWall)
+        if
+        (
+            latticeRank[idx] == Pstream::myProcNo()
+         && (*alpha)[cellOf[idx]] > 0.5
+        )
         {
-            const pointIndexHit wall = wallTree.findNearest(p, searchRadius2);
-            const pointIndexHit open =
-                openFaces.empty()
-              ? pointIndexHit()
-              : openTree.findNearest(p, searchRadius2);
-            const scalar dWall2 =
-                wall.hit() ? magSqr(wall.hitPoint() - p) : VGREAT;
-            const scalar dOpen2 =
-                open.hit() ? magSqr(open.hitPoint() - p) : VGREAT;
-            if (min(dWall2, dOpen2) < halfDiag2)
-            {
-                state = sphDomainMask::CUT;
-            }
-            if (!in && wall.hit() && dWall2 < dOpen2*(1 - 1e-9))
-            {
-                boundary.append(p);
-                boundaryPatch.append(wallFacePatch[wall.index()]);
-                boundaryWallPoint.append(wall.hitPoint());
-            }
-        }
-        mask.states[idx] = state;
-
-        if (in && alpha && (*alpha)[cellOf[idx]] > 0.5)
-        {
-            fluid.append(p);
+            fluid.append(mask.centre(i, j, k));
+            fluidId.append(idx);
             const labelVector ijk(i, j, k);
             fluidMin = min(fluidMin, ijk);
             fluidMax = max(fluidMax, ijk);
         }
     }
 
+    // Which lattice points hold water, on every rank
+    if (alpha)
+    {
+        water.setSize(nPoints, 0);
+        for (const label idx : fluidId)
+        {
+            water[idx] = 1;
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::listCombineGather(water, maxEqOp<char>());
+            Pstream::listCombineScatter(water);
+        }
+    }
+
     boundaryPoints.transfer(boundary);
     boundaryPatches.transfer(boundaryPatch);
     boundaryWallPoints.transfer(boundaryWallPoint);
+    boundaryIds.transfer(boundaryId);
     fluidPoints.transfer(fluid);
+    fluidIds.transfer(fluidId);
 
     if (alpha)
     {
@@ -341,9 +456,12 @@ Foam::sphSeeding::sphSeeding
         {
             waterVolume += (*alpha)[celli]*V[celli];
         }
+        reduce(waterVolume, sumOp<scalar>());
         waterVolume /= depth;
+        reduce(fluidMin, minOp<labelVector>());
+        reduce(fluidMax, maxOp<labelVector>());
 
-        if (fluidPoints.empty())
+        if (returnReduce(fluidPoints.size(), sumOp<label>()) == 0)
         {
             FatalIOErrorInFunction(dict)
                 << "No fluid particle: no lattice point of spacing dx = "
@@ -367,6 +485,36 @@ Foam::sphSeeding::sphSeeding
             }
         }
     }
+}
+
+
+bool Foam::sphSeeding::nearWater(const point& p, const scalar radius) const
+{
+    // The water points within radius, from the lattice (on every rank the
+    // same answer as a search of all fluid particles)
+    label lo[3], hi[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar s = (p[d] - mask.origin[d])/mask.spacing[d];
+        const label reach = label(d) == emptyDir ? 0 : label(radius/dx_) + 1;
+        lo[d] = max(label(0), label(std::floor(s)) - reach);
+        hi[d] = min(mask.n[d] - 1, label(std::floor(s)) + reach);
+    }
+    const scalar r2 = sqr(radius);
+    for (label k = lo[2]; k <= hi[2]; ++k)
+    for (label j = lo[1]; j <= hi[1]; ++j)
+    for (label i = lo[0]; i <= hi[0]; ++i)
+    {
+        if
+        (
+            water[mask.index(i, j, k)]
+         && magSqr(mask.centre(i, j, k) - p) < r2
+        )
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 

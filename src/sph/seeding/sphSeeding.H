@@ -54,8 +54,14 @@ public:
         //- Thickness along the empty direction (1 in 3D)
         scalar depth;
 
+        //- The fluid points this rank seeds (all in serial), and their
+        //  ids: the index of the lattice point, the same on any number of
+        //  ranks
         pointField fluidPoints;
+        labelList fluidIds;
+        //- Every boundary point (on every rank) and their ids
         pointField boundaryPoints;
+        labelList boundaryIds;
 
         //- Wall patch of each boundary point (its nearest wall face's)
         labelList boundaryPatches;
@@ -68,6 +74,10 @@ public:
 
         //- The lattice and which of its voxels lie inside the mesh
         sphDomainMask mask;
+        //- The rank whose mesh holds each lattice point (-1 outside)
+        labelList latticeRank;
+        //- 1 for the lattice points that hold water (seeding only)
+        List<char> water;
 
     // Constructors
 
@@ -89,6 +99,14 @@ public:
 
         //- Box holding every lattice point (collapsed in the empty direction)
         boundBox latticeBox() const;
+
+        //- Whether a water point of the lattice lies within radius of p
+        bool nearWater(const point& p, const scalar radius) const;
+
+
+private:
+
+        scalar dx_;
 };
 
 } // End namespace Foam

@@ -20,6 +20,17 @@
 namespace
 {
 
+//- Particles of this rank's share, summed over ranks
+Foam::label nParticles(const Foam::sphParticles& s)
+{
+    Foam::label n = 0;
+    for (const char halo : s.halo)
+    {
+        n += !halo;
+    }
+    return Foam::returnReduce(n, Foam::sumOp<Foam::label>());
+}
+
 //- Peak resident memory of this process in bytes (0 if unknown)
 double peakMemory()
 {
@@ -178,6 +189,22 @@ Foam::sphSolver::sphSolver
         + (nDims == 2 ? " kg/m" : " kg")
     );
 
+    if (Pstream::parRun())
+    {
+        decomposition_.reset
+        (
+            new sphDecomposition
+            (
+                seeding_(),
+                seeding_->latticeBox(),
+                kernel->support(),
+                haloLayers(boundary)
+            )
+        );
+    }
+    seeding_->latticeRank.clear();
+    seeding_->water.clear();
+
     system_.reset
     (
         new sphSystem
@@ -189,7 +216,8 @@ Foam::sphSolver::sphSolver
             seeding_->latticeBox(),
             std::move(fluid),
             std::move(boundary),
-            std::move(kernel)
+            std::move(kernel),
+            decomposition_.get()
         )
     );
 
@@ -197,14 +225,23 @@ Foam::sphSolver::sphSolver
 
     settings.report(Info);
 
-    Info<< "Particles: " << system_->fluid.size() << " fluid, "
-        << system_->boundary.size() << " boundary" << nl << endl;
+    Info<< "Particles: " << nParticles(system_->fluid) << " fluid, "
+        << nParticles(system_->boundary) << " boundary";
+    if (Pstream::parRun())
+    {
+        Info<< " on " << Pstream::nProcs() << " ranks (halos "
+            << decomposition_->haloLayers() << " cells deep)";
+    }
+    Info<< nl << endl;
 
     if (!restarting)
     {
         sphSystem& s = system_();
         s.prepare();
-        sphStateIO::writeBoundaryVTK(mesh_, "sphBoundary", s.boundary);
+        sphStateIO::writeBoundaryVTK
+        (
+            mesh_, "sphBoundary", sphDecomposition::owned(s.boundary)
+        );
         write();
     }
 }
@@ -311,12 +348,12 @@ void Foam::sphSolver::seed
             << exit(FatalError);
     }
     const volScalarField alpha(alphaIO, mesh_);
-    if (max(alpha.primitiveField()) <= 0.5)
+    if (gMax(alpha.primitiveField()) <= 0.5)
     {
         FatalErrorInFunction
             << "No water in " << alphaIO.objectPath() << ": "
             << params_.alphaField << " is nowhere above 0.5 (max "
-            << max(alpha.primitiveField()) << ")." << nl
+            << gMax(alpha.primitiveField()) << ")." << nl
             << "    Run setFields (system/setFieldsDict) to put the water in"
             << exit(FatalError);
     }
@@ -343,6 +380,8 @@ void Foam::sphSolver::seed
         top = max(top, up & p);
         bottom = min(bottom, up & p);
     }
+    reduce(top, maxOp<scalar>());
+    reduce(bottom, minOp<scalar>());
     top += 0.5*dx;
     bottom -= 0.5*dx;
     const scalar H = top - bottom;
@@ -376,53 +415,39 @@ void Foam::sphSolver::seed
         fluid.rho[i] = hydrostatic(fluid.r[i]);
         fluid.rhoPrev[i] = fluid.rho[i];
         fluid.m[i] = mass;
-        fluid.id[i] = i;
+        fluid.id[i] = S.fluidIds[i];
     }
 
     // Boundary particles under water start hydrostatic; dry ones (no fluid
     // particle within the kernel support) at rho0, so that a wall or a dry
     // bed the water runs onto does not push with a pressure of its own
     const scalar support = 2*params_.h(nDims);
-    sphParticles probe;
-    probe.setSize(fluid.size());
-    probe.r = fluid.r;
-    cellLinkedList fluidCells(S.latticeBox(), support);
-    fluidCells.build(probe);
-
     boundary.setSize(S.boundaryPoints.size());
     forAll(S.boundaryPoints, i)
     {
         const point& rb = S.boundaryPoints[i];
-        bool wet = false;
-        fluidCells.forNeighbours
-        (
-            fluidCells.cellIndex(rb),
-            [&](const label j)
-            {
-                wet = wet || magSqr(probe.r[j] - rb) < sqr(support);
-            }
-        );
+        const bool wet = S.nearWater(rb, support);
         boundary.r[i] = rb;
         boundary.u[i] = Zero;
         boundary.uPrev[i] = Zero;
         boundary.rho[i] = wet ? max(hydrostatic(rb), rho0) : rho0;
         boundary.rhoPrev[i] = boundary.rho[i];
         boundary.m[i] = mass;
-        boundary.id[i] = i;
+        boundary.id[i] = S.boundaryIds[i];
         boundary.patch[i] = S.boundaryPatches[i];
     }
     boundary.wallPoint = S.boundaryWallPoints;
 
-    nFluidInitial_ = fluid.size();
+    nFluidInitial_ = returnReduce(fluid.size(), sumOp<label>());
 
-    const scalar latticeMass = sum(fluid.m);
+    const scalar latticeMass = returnReduce(sum(fluid.m), sumOp<scalar>());
     const scalar waterMass = rho0*S.waterVolume;
     Info<< "Seeding from " << params_.alphaField << " (time "
         << runTime_.timeName() << "):" << nl
         << "    water volume " << S.waterVolume
         << (nDims == 2 ? " m^2 (per unit depth)" : " m^3")
         << ", height " << H << " m" << nl
-        << "    fluid particles " << fluid.size() << ", mass " << latticeMass
+        << "    fluid particles " << nFluidInitial_ << ", mass " << latticeMass
         << ", rho0 x water volume " << waterMass << ", mass error "
         << 100*(latticeMass - waterMass)/waterMass << " %" << nl
         << "    boundary particles " << boundary.size() << " in " << nLayers_
@@ -447,6 +472,8 @@ void Foam::sphSolver::restart
         )
     );
 
+    // This rank's part of the cloud: the first exchange hands each
+    // particle to the rank that owns it now
     sphStateIO::readCloud(mesh_, cloudName_, fluid);
 
     boundary.setSize(seeding_->boundaryPoints.size());
@@ -466,16 +493,10 @@ void Foam::sphSolver::restart
         boundary.u[i] = Zero;
         boundary.uPrev[i] = Zero;
         boundary.m[i] = mass;
-        boundary.id[i] = i;
+        boundary.id[i] = seeding_->boundaryIds[i];
         boundary.patch[i] = seeding_->boundaryPatches[i];
     }
     boundary.wallPoint = seeding_->boundaryWallPoints;
-    // In the order the run wrote them: sorted by cell as sphSystem sorts
-    cellLinkedList
-    (
-        seeding_->latticeBox(),
-        2*params_.h(seeding_->nDims)
-    ).build(boundary);
     sphStateIO::readBoundary(mesh_, boundary);
 
     c0 = state.get<scalar>("c0");
@@ -502,7 +523,7 @@ void Foam::sphSolver::restart
 Foam::scalar Foam::sphSolver::chooseDeltaT(scalar& target) const
 {
     const sphSystem& s = system_();
-    scalar dt = s.cflDeltaT(rates_);
+    scalar dt = returnReduce(s.cflDeltaT(rates_), minOp<scalar>());
     if (step_ == 0)
     {
         dt = min(dt, runTime_.deltaTValue());
@@ -558,7 +579,8 @@ void Foam::sphSolver::removeLostParticles()
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
-        outside[i] = mask.outside(s.fluid.r[i]);
+        // A halo particle is its owner's to count; the exchange drops it
+        outside[i] = !s.fluid.halo[i] && mask.outside(s.fluid.r[i]);
     }
     DynamicList<label> lost;
     forAll(outside, i)
@@ -568,16 +590,23 @@ void Foam::sphSolver::removeLostParticles()
             lost.append(i);
         }
     }
-    if (lost.empty())
+    const label nLostNow = returnReduce(lost.size(), sumOp<label>());
+    if (nLostNow == 0)
     {
         return;
     }
 
-    nLost_ += lost.size();
-    Info<< "Lost " << lost.size() << " fluid particle(s) that left the mesh"
+    nLost_ += nLostNow;
+    Info<< "Lost " << nLostNow << " fluid particle(s) that left the mesh"
         << " at time " << runTime_.timeName() << " (" << nLost_
-        << " in all), e.g. particle " << s.fluid.id[lost[0]] << " at "
-        << s.fluid.r[lost[0]] << endl;
+        << " in all)" << endl;
+    if (lost.size())
+    {
+        // From every rank that lost one (the master's log shows its own)
+        Pout
+            << "    e.g. particle " << s.fluid.id[lost[0]] << " at "
+            << s.fluid.r[lost[0]] << endl;
+    }
     s.removeFluid(lost);
 
     if (nLost_ > params_.maxLostFraction*nFluidInitial_)
@@ -593,13 +622,75 @@ void Foam::sphSolver::removeLostParticles()
 }
 
 
+void Foam::sphSolver::checkStep(const label bad) const
+{
+    if (!returnReduce(bad >= 0, orOp<bool>()))
+    {
+        return;
+    }
+    const sphSystem& s = system_();
+    if (bad >= 0)
+    {
+        // The rank that has it says which (in parallel in its own log)
+        Pout
+            << "Fluid particle " << s.fluid.id[bad] << " at "
+            << s.fluid.r[bad] << " has velocity " << s.fluid.u[bad]
+            << " and density " << s.fluid.rho[bad] << endl;
+    }
+    FatalErrorInFunction
+        << "The run became unstable at time " << runTime_.timeName()
+        << " (step " << step_ << "): a fluid particle's state is not"
+        << " finite or its density left the allowed band "
+        << params_.minDensityRatio*params_.rho0 << " to "
+        << params_.maxDensityRatio*params_.rho0 << " (the particle is"
+        << " named above)." << nl
+        << "    This state is not written; times written so far are"
+        << " complete. Reduce CFL or check the case."
+        << exit(FatalError);
+}
+
+
+Foam::label Foam::sphSolver::haloLayers(const sphParticles& boundary) const
+{
+    // Two layers: the rates of the first halo layer are then complete,
+    // and so what the rates take from the neighbours' neighbours (the
+    // kernel gradient correction, the SPS stress). The ghost nodes of the
+    // modified dynamic boundaries lie twice a boundary particle's depth
+    // into the fluid, and their sums reach a support beyond.
+    const scalar support = 2*params_.h(seeding_->nDims);
+    label layers = 2;
+    if (params_.models.boundary.type == boundaryModel::model::mdbc)
+    {
+        scalar depth = 0;
+        forAll(boundary.r, i)
+        {
+            depth = max(depth, mag(boundary.wallPoint[i] - boundary.r[i]));
+        }
+        layers = max(layers, label(std::ceil((2*depth + support)/support)));
+    }
+    return layers;
+}
+
+
 void Foam::sphSolver::write()
 {
     const sphSystem& s = system_();
 
+    // This rank's particles (a parallel run holds halos too)
+    sphParticles ownedFluid;
+    const sphParticles* fluid = &s.fluid;
+    if (Pstream::parRun())
+    {
+        ownedFluid = sphDecomposition::owned(s.fluid);
+        fluid = &ownedFluid;
+    }
+
     const clockTime timer;
-    const label nMoved =
-        sphStateIO::writeCloud(mesh_, search_, cloudName_, s.fluid);
+    const label nMoved = returnReduce
+    (
+        sphStateIO::writeCloud(mesh_, search_, cloudName_, *fluid),
+        sumOp<label>()
+    );
     sphStateIO::writeBoundary(mesh_, s.boundary);
 
     dictionary state;
@@ -611,13 +702,16 @@ void Foam::sphSolver::write()
     state.add("particleMass", s.boundary.m.empty() ? 0 : s.boundary.m[0]);
     state.add("nFluidInitial", nFluidInitial_);
     state.add("nLost", nLost_);
-    state.add("nBoundary", s.boundary.size());
+    state.add("nBoundary", nParticles(s.boundary));
     sphStateIO::writeState(mesh_, state);
     const double foamSeconds = timer.elapsedTime();
-    const string others = formats_.write(s.fluid, s.boundary);
+    const string others =
+        Pstream::parRun()
+      ? formats_.write(*fluid, sphDecomposition::owned(s.boundary))
+      : formats_.write(s.fluid, s.boundary);
 
     Info<< "Writing " << cloudName_ << " at time " << runTime_.timeName()
-        << ": " << s.fluid.size() << " particles (foam " << foamSeconds
+        << ": " << nParticles(*fluid) << " particles (foam " << foamSeconds
         << " s" << others.c_str() << ")";
     if (nMoved)
     {
@@ -640,7 +734,7 @@ void Foam::sphSolver::log(const clockTime& clock) const
     Info<< "Time = " << runTime_.timeName() << nl
         << "deltaT = " << runTime_.deltaTValue()
         << "  step = " << step_
-        << "  particles = " << system_->fluid.size()
+        << "  particles = " << nParticles(system_->fluid)
         << " (lost " << nLost_ << ")" << nl
         << "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
         << "  ClockTime = " << runTime_.elapsedClockTime() << " s"
@@ -688,21 +782,7 @@ void Foam::sphSolver::run(const label maxSteps)
         const label bad = s.step(rates_, dt, step_);
         ++step_;
         ++stepsThisRun_;
-
-        if (bad >= 0)
-        {
-            FatalErrorInFunction
-                << "The run became unstable at time " << runTime_.timeName()
-                << " (step " << step_ << "): fluid particle "
-                << s.fluid.id[bad] << " at " << s.fluid.r[bad]
-                << " has velocity " << s.fluid.u[bad] << " and density "
-                << s.fluid.rho[bad] << " (allowed "
-                << params_.minDensityRatio*params_.rho0 << " to "
-                << params_.maxDensityRatio*params_.rho0 << ")." << nl
-                << "    This state is not written; times written so far are"
-                << " complete. Reduce CFL or check the case."
-                << exit(FatalError);
-        }
+        checkStep(bad);
 
         removeLostParticles();
 

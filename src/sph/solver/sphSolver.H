@@ -51,6 +51,8 @@ class sphSolver
         vector g_;
         label nLayers_;
         autoPtr<sphSeeding> seeding_;
+        //- Who owns which particles (parallel runs only)
+        autoPtr<sphDecomposition> decomposition_;
         autoPtr<sphSystem> system_;
         autoPtr<sphSystemObject> registration_;
         meshSearch search_;
@@ -94,6 +96,10 @@ class sphSolver
         scalar chooseDeltaT(scalar& target) const;
 
         void removeLostParticles();
+        //- Stop, on every rank, if any rank's step made a particle bad
+        void checkStep(const label bad) const;
+        //- Halo depth of a parallel run, in cells of the neighbour grid
+        label haloLayers(const sphParticles& boundary) const;
 
         void write();
 

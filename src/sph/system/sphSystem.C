@@ -48,7 +48,8 @@ Foam::sphSystem::sphSystem
     const boundBox& gridBox,
     sphParticles&& fluidParticles,
     sphParticles&& boundaryParticles,
-    autoPtr<sphKernel>&& selectedKernel
+    autoPtr<sphKernel>&& selectedKernel,
+    sphDecomposition* decomp
 )
 :
     params(parameters),
@@ -67,7 +68,8 @@ Foam::sphSystem::sphSystem
     fluid(std::move(fluidParticles)),
     boundary(std::move(boundaryParticles)),
     fluidCells(gridBox, kernel->support()),
-    boundaryCells(gridBox, kernel->support())
+    boundaryCells(gridBox, kernel->support()),
+    decomposition(decomp)
 {
     if
     (
@@ -79,7 +81,15 @@ Foam::sphSystem::sphSystem
             << "boundary mdbc needs the wall point of every boundary"
             << " particle" << abort(FatalError);
     }
+    if (decomposition)
+    {
+        decomposition->selectBoundary(boundary);
+    }
     boundaryCells.build(boundary);
+    if (decomposition)
+    {
+        decomposition->setBoundaryExchange(boundary);
+    }
     prepare();
 }
 
@@ -87,6 +97,15 @@ Foam::sphSystem::sphSystem
 void Foam::sphSystem::sortFluid()
 {
     fluidCells.build(fluid);
+}
+
+
+void Foam::sphSystem::exchangeFluid()
+{
+    if (decomposition)
+    {
+        decomposition->exchangeFluid(fluid);
+    }
 }
 
 
@@ -131,12 +150,17 @@ void Foam::sphSystem::updatePressure()
     {
         sphModifiedBoundary::updateDensity(*this);
     }
+    if (decomposition)
+    {
+        decomposition->refreshBoundary(boundary);
+    }
     derivePressure(boundary, eos);
 }
 
 
 void Foam::sphSystem::prepare()
 {
+    exchangeFluid();
     sortFluid();
     updatePressure();
     if (models.kernelCorrection.active())
@@ -203,7 +227,11 @@ Foam::label Foam::sphSystem::firstBadParticle() const
             std::isfinite(r.x()) && std::isfinite(r.y())
          && std::isfinite(r.z()) && std::isfinite(u.x())
          && std::isfinite(u.y()) && std::isfinite(u.z());
-        if (!finite || !(rho >= rhoMin && rho <= rhoMax))
+        if
+        (
+            !fluid.halo[i]
+         && (!finite || !(rho >= rhoMin && rho <= rhoMax))
+        )
         {
             bad = min(bad, i);
         }
@@ -230,6 +258,12 @@ void Foam::sphSystem::filterDensity()
             break;
         case densityFilterModel::model::none:
             break;
+    }
+    if (decomposition)
+    {
+        // The halos take the filtered densities
+        prepare();
+        return;
     }
     updatePressure();
     if (models.kernelCorrection.active())

@@ -31,6 +31,7 @@ SourceFiles
 #include "taitEquationOfState.H"
 #include "sphRates.H"
 #include "tensorField.H"
+#include "sphDecomposition.H"
 
 namespace Foam
 {
@@ -65,13 +66,18 @@ public:
         //- 1/(B + p) of each fluid particle (with density diffusion)
         scalarField invBp;
 
+        //- The ranks' shares and exchanges of a parallel run (else null)
+        sphDecomposition* decomposition;
+
     // Constructors
 
         //- Take the seeded particles (positions, masses, densities set;
         //  boundary particles with their wall points for mdbc); gridBox
         //  must hold every particle and be collapsed along the empty
         //  direction in 2D. The kernel is selected from the settings
-        //  unless given.
+        //  unless given. In parallel: the fluid particles this rank
+        //  seeded or read, every boundary particle, and the
+        //  decomposition (over the same grid) that shares them out.
         sphSystem
         (
             const sphParameters& params,
@@ -81,7 +87,8 @@ public:
             const boundBox& gridBox,
             sphParticles&& fluidParticles,
             sphParticles&& boundaryParticles,
-            autoPtr<sphKernel>&& selectedKernel = nullptr
+            autoPtr<sphKernel>&& selectedKernel = nullptr,
+            sphDecomposition* decomposition = nullptr
         );
 
 
@@ -90,12 +97,16 @@ public:
         //- Sort the fluid particles by cell
         void sortFluid();
 
+        //- In parallel: hand over the fluid particles that changed rank
+        //  and rebuild the halos (unsorted); nothing in serial
+        void exchangeFluid();
+
         //- Derive p, p/rho^2 and c of all particles from their densities;
         //  with mdbc the boundary densities first come from the fluid
         void updatePressure();
 
-        //- Both of the above, and what the rates need beforehand (the
-        //  kernel gradient correction)
+        //- Exchange, sort, update the pressures, and what the rates need
+        //  beforehand (the kernel gradient correction)
         void prepare();
 
         //- Rates at the current state (prepare() first)

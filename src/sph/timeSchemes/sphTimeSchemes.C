@@ -98,7 +98,11 @@ Foam::label Foam::sphTimeSchemes::verletStep
             std::isfinite(r.x()) && std::isfinite(r.y())
          && std::isfinite(r.z()) && std::isfinite(uNew.x())
          && std::isfinite(uNew.y()) && std::isfinite(uNew.z());
-        if (!finite || !(rhoNew >= rhoMin && rhoNew <= rhoMax))
+        if
+        (
+            !F.halo[i]
+         && (!finite || !(rhoNew >= rhoMin && rhoNew <= rhoMax))
+        )
         {
             bad = min(bad, i);
         }

@@ -1,0 +1,393 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "sphDecomposition.H"
+#include "sphSeeding.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
+
+namespace
+{
+
+using namespace Foam;
+
+//- The cells within k of cell c (Chebyshev), visited with their index
+template<class Visitor>
+void forCellsAround
+(
+    const labelVector& n,
+    const label c,
+    const label k,
+    Visitor&& visit
+)
+{
+    const label cx = c % n.x();
+    const label cy = (c/n.x()) % n.y();
+    const label cz = c/(n.x()*n.y());
+    for (label z = max(cz - k, label(0)); z <= min(cz + k, n.z() - 1); ++z)
+    for (label y = max(cy - k, label(0)); y <= min(cy + k, n.y() - 1); ++y)
+    for (label x = max(cx - k, label(0)); x <= min(cx + k, n.x() - 1); ++x)
+    {
+        visit(x + n.x()*(y + n.y()*z));
+    }
+}
+
+
+//- Send particles idx of s (the state that travels)
+void writeParticles
+(
+    Ostream& os,
+    const sphParticles& s,
+    const labelUList& idx
+)
+{
+    os  << vectorField(UIndirectList<vector>(s.r, idx))
+        << vectorField(UIndirectList<vector>(s.u, idx))
+        << vectorField(UIndirectList<vector>(s.uPrev, idx))
+        << scalarField(UIndirectList<scalar>(s.rho, idx))
+        << scalarField(UIndirectList<scalar>(s.rhoPrev, idx))
+        << scalarField(UIndirectList<scalar>(s.m, idx))
+        << labelList(UIndirectList<label>(s.id, idx));
+}
+
+
+//- Append the particles of is to s, as halos or as particles of this rank
+void appendParticles(Istream& is, sphParticles& s, const bool halo)
+{
+    vectorField r(is), u(is), uPrev(is);
+    scalarField rho(is), rhoPrev(is), m(is);
+    labelList id(is);
+    const label n0 = s.size();
+    s.setSize(n0 + r.size());
+    forAll(r, k)
+    {
+        const label i = n0 + k;
+        s.r[i] = r[k];
+        s.u[i] = u[k];
+        s.uPrev[i] = uPrev[k];
+        s.rho[i] = rho[k];
+        s.rhoPrev[i] = rhoPrev[k];
+        s.m[i] = m[k];
+        s.id[i] = id[k];
+        s.patch[i] = -1;
+        s.halo[i] = halo;
+    }
+}
+
+
+//- Send the particles of from listed per rank, append what arrives to
+//  to (which may be from: everything is sent before anything arrives)
+void exchange
+(
+    const labelListList& sendIdx,
+    const sphParticles& from,
+    sphParticles& to,
+    const bool asHalo
+)
+{
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(sendIdx, proci)
+    {
+        if (proci != Pstream::myProcNo() && sendIdx[proci].size())
+        {
+            UOPstream os(proci, buffers);
+            writeParticles(os, from, sendIdx[proci]);
+        }
+    }
+    labelList recvSizes;
+    buffers.finishedSends(recvSizes);
+    forAll(recvSizes, proci)
+    {
+        if (proci != Pstream::myProcNo() && recvSizes[proci])
+        {
+            UIPstream is(proci, buffers);
+            appendParticles(is, to, asHalo);
+        }
+    }
+}
+
+
+//- Lists per rank from dynamic lists
+labelListList transferred(List<DynamicList<label>>& lists)
+{
+    labelListList result(lists.size());
+    forAll(lists, k)
+    {
+        result[k].transfer(lists[k]);
+    }
+    return result;
+}
+
+}
+
+
+Foam::sphDecomposition::sphDecomposition
+(
+    const sphSeeding& seeding,
+    const boundBox& gridBox,
+    const scalar cellSize,
+    const label haloLayers
+)
+:
+    grid_(gridBox, cellSize),
+    haloLayers_(haloLayers),
+    cellOwner_(),
+    haloRanks_(),
+    needed_()
+{
+    assignCells(seeding);
+    findHaloRanks();
+}
+
+
+void Foam::sphDecomposition::assignCells(const sphSeeding& seeding)
+{
+    const label nRanks = Pstream::nProcs();
+    const labelVector& n = grid_.nCells();
+    const label nCells = n.x()*n.y()*n.z();
+
+    // Each cell to the rank holding most of its lattice points (the lower
+    // rank on a tie)
+    labelList count(nCells*nRanks, 0);
+    const sphDomainMask& mask = seeding.mask;
+    forAll(seeding.latticeRank, idx)
+    {
+        const label rank = seeding.latticeRank[idx];
+        if (rank >= 0)
+        {
+            ++count[grid_.cellIndex(mask.centre(idx))*nRanks + rank];
+        }
+    }
+    cellOwner_.setSize(nCells, -1);
+    for (label c = 0; c < nCells; ++c)
+    {
+        label best = 0;
+        for (label rank = 0; rank < nRanks; ++rank)
+        {
+            if (count[c*nRanks + rank] > best)
+            {
+                best = count[c*nRanks + rank];
+                cellOwner_[c] = rank;
+            }
+        }
+    }
+
+    // Cells outside the mesh to the rank of the first owned cell around
+    // them, layer by layer
+    for (bool left = true; left; )
+    {
+        left = false;
+        const labelList previous(cellOwner_);
+        for (label c = 0; c < nCells; ++c)
+        {
+            if (previous[c] >= 0)
+            {
+                continue;
+            }
+            forCellsAround
+            (
+                n, c, 1,
+                [&](const label a)
+                {
+                    if (cellOwner_[c] < 0 && previous[a] >= 0)
+                    {
+                        cellOwner_[c] = previous[a];
+                    }
+                }
+            );
+            left = left || cellOwner_[c] < 0;
+        }
+        if (left && cellOwner_ == previous)
+        {
+            // No cell holds a lattice point: nothing to grow from
+            cellOwner_ = 0;
+            break;
+        }
+    }
+}
+
+
+void Foam::sphDecomposition::findHaloRanks()
+{
+    const label me = Pstream::myProcNo();
+    const labelVector& n = grid_.nCells();
+    const label nCells = cellOwner_.size();
+
+    haloRanks_.setSize(nCells);
+    needed_.setSize(nCells, 0);
+    for (label c = 0; c < nCells; ++c)
+    {
+        if (cellOwner_[c] != me)
+        {
+            continue;
+        }
+        labelHashSet ranks;
+        forCellsAround
+        (
+            n, c, haloLayers_,
+            [&](const label a)
+            {
+                needed_[a] = 1;
+                if (cellOwner_[a] != me)
+                {
+                    ranks.insert(cellOwner_[a]);
+                }
+            }
+        );
+        haloRanks_[c] = ranks.sortedToc();
+    }
+}
+
+
+void Foam::sphDecomposition::selectBoundary(sphParticles& boundary) const
+{
+    const label me = Pstream::myProcNo();
+    DynamicList<label> keep;
+    forAll(boundary.r, i)
+    {
+        if (needed_[grid_.cellIndex(boundary.r[i])])
+        {
+            keep.append(i);
+        }
+    }
+    boundary.reorder(keep);
+    forAll(boundary.r, i)
+    {
+        boundary.halo[i] = (owner(boundary.r[i]) != me);
+    }
+}
+
+
+void Foam::sphDecomposition::setBoundaryExchange(const sphParticles& boundary)
+{
+    const label nRanks = Pstream::nProcs();
+    List<DynamicList<label>> send(nRanks), recv(nRanks);
+    forAll(boundary.r, i)
+    {
+        const label c = grid_.cellIndex(boundary.r[i]);
+        if (boundary.halo[i])
+        {
+            recv[cellOwner_[c]].append(i);
+        }
+        else
+        {
+            for (const label rank : haloRanks_[c])
+            {
+                send[rank].append(i);
+            }
+        }
+    }
+    boundarySend_.setSize(nRanks);
+    boundaryRecv_.setSize(nRanks);
+    forAll(send, rank)
+    {
+        boundarySend_[rank].transfer(send[rank]);
+        boundaryRecv_[rank].transfer(recv[rank]);
+    }
+}
+
+
+void Foam::sphDecomposition::refreshBoundary(sphParticles& boundary) const
+{
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(boundarySend_, rank)
+    {
+        if (boundarySend_[rank].size())
+        {
+            const labelList& idx = boundarySend_[rank];
+            UOPstream os(rank, buffers);
+            os  << scalarField(UIndirectList<scalar>(boundary.rho, idx))
+                << scalarField(UIndirectList<scalar>(boundary.rhoPrev, idx));
+        }
+    }
+    buffers.finishedSends();
+    forAll(boundaryRecv_, rank)
+    {
+        const labelList& idx = boundaryRecv_[rank];
+        if (idx.size())
+        {
+            UIPstream is(rank, buffers);
+            const scalarField rho(is), rhoPrev(is);
+            forAll(idx, k)
+            {
+                boundary.rho[idx[k]] = rho[k];
+                boundary.rhoPrev[idx[k]] = rhoPrev[k];
+            }
+        }
+    }
+}
+
+
+void Foam::sphDecomposition::exchangeFluid(sphParticles& fluid) const
+{
+    const label me = Pstream::myProcNo();
+    const label nRanks = Pstream::nProcs();
+
+    // Hand over the particles that left this rank's cells; drop the halos
+    {
+        List<DynamicList<label>> leaving(nRanks);
+        DynamicList<label> stay(fluid.size());
+        forAll(fluid.r, i)
+        {
+            if (fluid.halo[i])
+            {
+                continue;
+            }
+            const label rank = owner(fluid.r[i]);
+            if (rank == me)
+            {
+                stay.append(i);
+            }
+            else
+            {
+                leaving[rank].append(i);
+            }
+        }
+        sphParticles kept(fluid);
+        kept.reorder(stay);
+        exchange(transferred(leaving), fluid, kept, false);
+        fluid = std::move(kept);
+    }
+
+    // Copies of the particles in cells other ranks hold as halos
+    List<DynamicList<label>> halo(nRanks);
+    forAll(fluid.r, i)
+    {
+        for (const label rank : haloRanks_[grid_.cellIndex(fluid.r[i])])
+        {
+            halo[rank].append(i);
+        }
+    }
+    exchange(transferred(halo), fluid, fluid, true);
+}
+
+
+Foam::sphParticles Foam::sphDecomposition::owned
+(
+    const sphParticles& particles
+)
+{
+    DynamicList<label> mine(particles.size());
+    forAll(particles.halo, i)
+    {
+        if (!particles.halo[i])
+        {
+            mine.append(i);
+        }
+    }
+    sphParticles result(particles);
+    result.reorder(mine);
+    // reorder leaves the derived arrays to be recomputed: carry them
+    forAll(mine, k)
+    {
+        result.p[k] = particles.p[mine[k]];
+        result.pOverRho2[k] = particles.pOverRho2[mine[k]];
+        result.c[k] = particles.c[mine[k]];
+        result.cell[k] = particles.cell[mine[k]];
+    }
+    return result;
+}

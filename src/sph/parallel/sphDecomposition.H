@@ -1,0 +1,130 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+-------------------------------------------------------------------------------
+Class
+    Foam::sphDecomposition
+
+Description
+    Which rank owns which particles in a parallel run, and the exchanges
+    of particles between ranks through OpenFOAM's Pstream.
+
+    Ownership goes by the cells of the neighbour grid: each grid cell
+    belongs to the rank whose part of the decomposed mesh holds most of
+    its seeding lattice points (cells outside the mesh, behind the walls,
+    to the rank of a neighbouring cell). Every rank knows every cell's
+    owner, so a particle's owner is a function of its position alone.
+
+    Each rank holds its own particles and, as halo particles, copies of
+    the particles of the other ranks' cells within haloLayers cells of its
+    own. The neighbour sums of a particle run over the same particles in
+    the same order as in serial (cellLinkedList sorts by cell and id), so
+    its rates are bit for bit those of the serial run. Fluid particles
+    are handed over and the halos rebuilt at every exchange; boundary
+    particles do not move, and only their densities are refreshed.
+
+    haloLayers: 2 (the rates of the first halo layer, and what is derived
+    from neighbours, such as the kernel gradient correction and the SPS
+    stress, are then right on it), more where the ghost nodes of the
+    modified dynamic boundaries reach further.
+
+SourceFiles
+    sphDecomposition.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphDecomposition_H
+#define sphDecomposition_H
+
+#include "cellLinkedList.H"
+#include "sphParticles.H"
+
+namespace Foam
+{
+
+class sphSeeding;
+
+class sphDecomposition
+{
+    // Private Data
+
+        //- The neighbour grid (its geometry only)
+        cellLinkedList grid_;
+
+        label haloLayers_;
+
+        //- Rank owning each grid cell
+        labelList cellOwner_;
+
+        //- For each cell of this rank: the other ranks that hold its
+        //  particles as halos (empty for the other cells)
+        labelListList haloRanks_;
+
+        //- 1 for the cells of this rank and those within haloLayers
+        List<char> needed_;
+
+        //- Boundary halo refresh: local indices sent to / received from
+        //  each rank, in the (sorted) boundary order
+        labelListList boundarySend_;
+        labelListList boundaryRecv_;
+
+
+    // Private Member Functions
+
+        void assignCells(const sphSeeding& seeding);
+
+        void findHaloRanks();
+
+
+public:
+
+    // Constructors
+
+        //- From the seeding (its lattice ranks), the grid of the
+        //  neighbour search and the halo depth in cells
+        sphDecomposition
+        (
+            const sphSeeding& seeding,
+            const boundBox& gridBox,
+            const scalar cellSize,
+            const label haloLayers
+        );
+
+
+    // Member Functions
+
+        label haloLayers() const { return haloLayers_; }
+
+        //- Rank owning position p
+        label owner(const point& p) const
+        {
+            return cellOwner_[grid_.cellIndex(p)];
+        }
+
+        //- Rank owning each grid cell
+        const labelList& cellOwner() const { return cellOwner_; }
+
+        //- Keep the boundary particles this rank owns or holds as halos
+        //  (from all of them), halo flags set
+        void selectBoundary(sphParticles& boundary) const;
+
+        //- After the boundary particles are sorted: what is sent to and
+        //  received from each rank when their densities are refreshed
+        void setBoundaryExchange(const sphParticles& boundary);
+
+        //- Densities of the halo boundary particles from their owners
+        void refreshBoundary(sphParticles& boundary) const;
+
+        //- Drop the fluid halos, hand the particles that left this rank's
+        //  cells to their owners, and take the halos afresh (unsorted)
+        void exchangeFluid(sphParticles& fluid) const;
+
+        //- This rank's particles only (copies)
+        static sphParticles owned(const sphParticles& particles);
+};
+
+
+} // End namespace Foam
+
+#endif
