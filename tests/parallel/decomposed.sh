@@ -3,18 +3,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 #
 # sphFoam -parallel on OpenFOAM's decomposition (decomposePar, mpirun):
-# the particles at the end are bit for bit those of the serial run, for 2
-# and 3 ranks, the simple and hierarchical methods, with 1 and 2 OpenMP
-# threads per rank; through reconstructPar too. Restarts: a parallel run
-# from its processor folders, a serial time decomposed and continued in
-# parallel, a parallel time reconstructed and continued in serial, each
-# equal to the uninterrupted serial run. A decomposition that does not
-# match -np stops with OpenFOAM's error on every rank.
+# the particles at the end are bit for bit those of the serial run (which
+# is the 1-rank case: OpenFOAM runs no parallel job on one rank), for 2 and
+# 3 ranks, the simple, hierarchical and scotch methods, with 1 and 2
+# OpenMP threads per rank, and with each option set beside the defaults;
+# so are the function objects' files and the VTK and HDF5 files; through
+# reconstructPar too. Restarts: a parallel run from its processor folders,
+# a serial time decomposed and continued in parallel, a parallel time
+# reconstructed and continued in serial, each equal to the uninterrupted
+# serial run; so is a run stopped by OpenFOAM's stopAtWriteNowSignal and
+# continued. A decomposition that does not match -np stops with
+# OpenFOAM's error on every rank.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 14
+plan 23
 
 endTime=0.1
 halfTime=0.05
+# One thread per rank unless said: more threads than cores in all makes
+# every OpenMP barrier wait for a descheduled thread
+export OMP_NUM_THREADS=1
 
 # makeCase NAME END: the dam break at dx = 5 mm, writing every half-time
 # with full precision (reconstructPar and decomposePar then copy every
@@ -27,11 +34,37 @@ makeCase()
     setEntry "$case" system/controlDict endTime "$2"
     setEntry "$case" system/controlDict writeInterval "$halfTime"
     setEntry "$case" system/controlDict writePrecision 17
+    # The force on the walls beside the tutorial's probes, gauges, front
+    # and volume: every sampling kind of the function objects
+    setEntry "$case" system/controlDict functions/wallForceSPH \
+        "{ type sphWallForce; libs (\"libsphFunctionObjects.so\"); patches (lowerWall rightWall); writeControl timeStep; writeInterval 20; }"
     echo "$case"
 }
 
+# sameFunctionObjects NAME CASE: the function objects' files equal the
+# serial run's
+sameFunctionObjects()
+{
+    local f n=0 diffs=""
+    for f in $(cd "$serial" && find postProcessing -type f | sort)
+    do
+        n=$((n + 1))
+        cmp -s "$serial/$f" "$2/$f" || diffs="$diffs $f"
+    done
+    if [ "$n" -lt 6 ]
+    then
+        fail "$1" "only $n function-object files in the serial run"
+    elif [ -z "$diffs" ]
+    then
+        pass "$1 ($n files)"
+    else
+        fail "$1" "files differ or are missing:$diffs"
+    fi
+}
+
 # decompose CASE METHOD N [ARGS]: system/decomposeParDict and decomposePar;
-# simple and hierarchical split along x, across the water's path
+# simple and hierarchical split along x, across the water's path; scotch
+# as it likes
 decompose()
 {
     local case="$1" method="$2" n="$3"
@@ -51,7 +84,7 @@ same()
 }
 
 serial="$(makeCase serial $endTime)" || exit 1
-OMP_NUM_THREADS=1 check "serial run" runSolver "$serial"
+check "serial run" runSolver "$serial"
 
 # Ranks, methods and threads per rank
 while read -r name method n threads
@@ -69,10 +102,33 @@ do
     fi
     same "$name: particles equal the serial run's" \
         "$serial" "$case" $endTime
+    sameFunctionObjects "$name: function objects write the serial run's files" \
+        "$case"
 done <<EOF2
 simple2 simple 2 1
 hierarchical3 hierarchical 3 1
-simple2Threads2 simple 2 2
+scotch2Threads2 scotch 2 2
+EOF2
+
+# The other models, each option set on 3 ranks against its serial run
+i=0
+while read -r entries
+do
+    i=$((i + 1))
+    one="$(makeCase "options${i}Serial" $endTime)" || exit 1
+    three="$(makeCase "options${i}Parallel" $endTime)" || exit 1
+    for c in "$one" "$three"
+    do
+        echo "$entries" >> "$c/constant/sphProperties"
+    done
+    runSolver "$one"
+    decompose "$three" hierarchical 3
+    runParallel "$three" 3
+    same "$entries: 3 ranks equal serial" "$one" "$three" $endTime
+done <<EOF2
+densityDiffusion fourtakas; densityFilter none;
+boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls;
+kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc;
 EOF2
 
 # reconstructPar gives the serial layout, with the serial run's particles
@@ -80,6 +136,20 @@ reconstructPar -case "$testRunDir/hierarchical3" -latestTime \
     > "$testRunDir/hierarchical3/log.reconstructPar" 2>&1
 same "reconstructPar: the cloud equals the serial run's" \
     "$serial" "$testRunDir/hierarchical3" $endTime
+
+# VTK and HDF5: one file per time, in the case, as in serial
+formatsSerial="$(makeCase formatsSerial $endTime)" || exit 1
+formatsParallel="$(makeCase formatsParallel $endTime)" || exit 1
+for c in "$formatsSerial" "$formatsParallel"
+do
+    echo "writeFormats (foam vtk hdf5);" >> "$c/constant/sphProperties"
+done
+runSolver "$formatsSerial"
+decompose "$formatsParallel" scotch 2
+runParallel "$formatsParallel" 2
+runChecker "VTK and HDF5 files on 2 ranks" "$testLib/checkSameFormats.py" \
+    "VTK and HDF5 files on 2 ranks equal the serial run's" \
+    "$formatsSerial" "$formatsParallel"
 
 # A parallel run restarted from its processor folders
 restart="$(makeCase parallelRestart $halfTime)" || exit 1
@@ -114,6 +184,46 @@ setEntry "$toSerial" system/controlDict endTime $endTime
 check "reconstructed time continued in serial" runSolver "$toSerial"
 same "parallel time reconstructed, continued in serial, equals the serial run" \
     "$serial" "$toSerial" $endTime
+
+# OpenFOAM's stopAtWriteNowSignal sent to mpirun (which passes SIGUSR1 on
+# to the ranks): the ranks agree on the step, write it and end with
+# status 0; continued, the run ends as the serial one (set to run ten
+# times longer, so that the signal comes before its end)
+signalled="$(makeCase signalled 1)" || exit 1
+cat >> "$signalled/system/controlDict" <<'EOF2'
+OptimisationSwitches
+{
+    stopAtWriteNowSignal 10;
+}
+EOF2
+decompose "$signalled" simple 2
+runParallel "$signalled" 2 &
+runner=$!
+for i in $(seq 1 6000)
+do
+    grep -q "^Writing sphCloud at time $halfTime:" \
+        "$signalled/log.sphFoam" 2> /dev/null && break
+    sleep 0.01
+done
+pkill -USR1 -f "^mpirun .*-case $signalled " 2> /dev/null
+wait $runner
+rc=$?
+stopped="$(grep "^Writing sphCloud at time" "$signalled/log.sphFoam" \
+    | tail -n 1 | sed 's/^Writing sphCloud at time \([^:]*\):.*/\1/')"
+if [ "$rc" -eq 0 ] && grep -qw "^End" "$signalled/log.sphFoam" \
+    && [ "$stopped" != "$halfTime" ] && [ -n "$stopped" ] \
+    && awk -v t="$stopped" -v e=$endTime 'BEGIN { exit !(t < e) }'
+then
+    pass "stopAtWriteNowSignal on 2 ranks: written at time $stopped, status 0"
+else
+    fail "stopAtWriteNowSignal on 2 ranks: written at the signal, status 0" \
+        "status $rc, last write '$stopped'"
+fi
+setEntry "$signalled" system/controlDict startFrom latestTime
+setEntry "$signalled" system/controlDict endTime $endTime
+runParallel "$signalled" 2
+same "continued after the signal equals the serial run" \
+    "$serial" "$signalled" $endTime
 
 # -np that does not match the decomposition: OpenFOAM's error, every rank
 # exits (no hang)

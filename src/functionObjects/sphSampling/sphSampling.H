@@ -74,6 +74,40 @@ namespace sphSampling
     //  (exact: the other terms are zeros)
     void share(List<sample>& values);
 
+    //- Sum of values over the particles P (halos left out) in an order
+    //  that does not depend on the decomposition: per cell of the
+    //  neighbour grid cells (whose particles are on one rank, by id), then
+    //  the cells in order. The same bits on any number of ranks.
+    template<class Type>
+    Type sumByCell
+    (
+        const cellLinkedList& cells,
+        const sphParticles& P,
+        const UList<Type>& values
+    )
+    {
+        List<Type> partial(cells.cellStart().size() - 1, Zero);
+        forAll(values, i)
+        {
+            if (!P.halo[i])
+            {
+                partial[P.cell[i]] += values[i];
+            }
+        }
+        if (Pstream::parRun())
+        {
+            // Each cell's sum from its rank, zeros from the others
+            Pstream::listCombineGather(partial, plusEqOp<Type>());
+        }
+        Type total = Zero;
+        for (const Type& v : partial)
+        {
+            total += v;
+        }
+        Pstream::scatter(total);
+        return total;
+    }
+
     //- Thickness of a 2D mesh along its empty direction (1 in 3D): what
     //  per-unit-depth SPH sums are multiplied by to compare with OpenFOAM's
     //  integrals over the mesh

@@ -71,16 +71,16 @@ bool Foam::functionObjects::sphWallForce::write()
 
     vectorField F;
     sphInteraction::boundaryForces(*s, F);
-    vector total(Zero);
     forAll(F, i)
     {
-        if (!s->boundary.halo[i] && patches_.found(s->boundary.patch[i]))
+        if (!patches_.found(s->boundary.patch[i]))
         {
-            total += F[i];
+            F[i] = Zero;
         }
     }
-    reduce(total, sumOp<vector>());
-    total *= sphSampling::depth(mesh_);
+    const vector total =
+        sphSampling::depth(mesh_)
+       *sphSampling::sumByCell(s->boundaryCells, s->boundary, F);
 
     if (!file_)
     {

@@ -82,19 +82,63 @@ void Foam::functionObjects::waterGauge::makeLines()
             if (solD[d] == -1) L[d] = 0.5*(bb.min()[d] + bb.max()[d]);
         }
 
-        const pointIndexHit below = search_.intersection(L + tiny*up_, L - big*up_);
-        if (!below.hit())
+        if (!firstBoundaryHit(L + tiny*up_, L - big*up_, lower_[i]))
         {
             FatalErrorInFunction
                 << type() << ' ' << name() << ": location " << locations_[i]
                 << " has no boundary below it along gravity"
                 << exit(FatalError);
         }
-        lower_[i] = below.hitPoint();
-        const pointIndexHit above =
-            search_.intersection(lower_[i] + tiny*up_, lower_[i] + big*up_);
-        upper_[i] = above.hit() ? above.hitPoint() : lower_[i];
+        if
+        (
+            !firstBoundaryHit
+            (
+                lower_[i] + tiny*up_, lower_[i] + big*up_, upper_[i]
+            )
+        )
+        {
+            upper_[i] = lower_[i];
+        }
     }
+}
+
+
+bool Foam::functionObjects::waterGauge::firstBoundaryHit
+(
+    const point& start,
+    const point& end,
+    point& hit
+) const
+{
+    // This rank's first hit on a face of the domain's boundary (the faces
+    // between ranks are not), then the nearest over the ranks
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    scalar distance = GREAT;
+    point p = Zero;
+    for (const pointIndexHit& h : search_.intersections(start, end))
+    {
+        if (!patches[patches.whichPatch(h.index())].coupled())
+        {
+            distance = mag(h.hitPoint() - start);
+            p = h.hitPoint();
+            break;
+        }
+    }
+    const scalar nearest = returnReduce(distance, minOp<scalar>());
+    if (nearest >= GREAT)
+    {
+        return false;
+    }
+    // The point of the lowest rank that has the nearest, to all (exact:
+    // the other ranks add zeros)
+    label from = distance == nearest ? Pstream::myProcNo() : Pstream::nProcs();
+    reduce(from, minOp<label>());
+    if (from != Pstream::myProcNo())
+    {
+        p = Zero;
+    }
+    hit = returnReduce(p, sumOp<vector>());
+    return true;
 }
 
 

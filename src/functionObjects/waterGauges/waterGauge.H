@@ -65,6 +65,15 @@ class waterGauge
     autoPtr<OFstream> positionFile_;
 
     void makeLines();
+
+    //- The first point of the segment on the boundary of the domain (over
+    //  all ranks); false if it has none
+    bool firstBoundaryHit
+    (
+        const point& start,
+        const point& end,
+        point& hit
+    ) const;
     void openFiles();
 
 protected:

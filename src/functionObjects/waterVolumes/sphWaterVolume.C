@@ -41,20 +41,9 @@ bool Foam::functionObjects::sphWaterVolume::measure
     {
         return false;
     }
-    // This rank's particles, summed over the ranks
     const sphParticles& F = s->fluid;
-    volume = 0;
-    mass = 0;
-    forAll(F.m, i)
-    {
-        if (!F.halo[i])
-        {
-            volume += F.m[i]/F.rho[i];
-            mass += F.m[i];
-        }
-    }
     const scalar d = sphSampling::depth(mesh_);
-    volume = d*returnReduce(volume, sumOp<scalar>());
-    mass = d*returnReduce(mass, sumOp<scalar>());
+    volume = d*sphSampling::sumByCell(s->fluidCells, F, scalarField(F.m/F.rho));
+    mass = d*sphSampling::sumByCell(s->fluidCells, F, F.m);
     return true;
 }

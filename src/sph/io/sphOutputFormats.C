@@ -55,14 +55,14 @@ Foam::sphOutputFormats::sphOutputFormats
     const scalar t0 = time.value() + 0.5*SMALL;
     if (vtk_)
     {
-        for (const auto& e : sphVTKWriter::readPvd(time.path()/"VTK/sphFoam.pvd"))
+        for (const auto& e : sphVTKWriter::readPvd(time.globalPath()/"VTK/sphFoam.pvd"))
         {
             if (e.time <= t0) vtkSeries_.push_back(e);
         }
     }
     if (hdf5_)
     {
-        h5Steps_ = sphH5PartWriter::steps(time.path()/"sphFoam.h5part", t0);
+        h5Steps_ = sphH5PartWriter::steps(time.globalPath()/"sphFoam.h5part", t0);
     }
 }
 
@@ -127,12 +127,16 @@ Foam::string Foam::sphOutputFormats::write
 {
     const scalar t = time_.value();
     OStringStream timing;
+    if (!Pstream::master())
+    {
+        return timing.str();
+    }
     try
     {
         if (vtk_)
         {
             const clockTime timer;
-            const fileName dir(time_.path()/"VTK");
+            const fileName dir(time_.globalPath()/"VTK");
             mkDir(dir);
             const word name("sphFoam_" + time_.timeName() + ".vtp");
             writeVtp(dir/name, t, fluid, boundary);
@@ -151,14 +155,14 @@ Foam::string Foam::sphOutputFormats::write
             (
                 sphH5PartWriter::appendStep
                 (
-                    time_.path()/"sphFoam.h5part",
+                    time_.globalPath()/"sphFoam.h5part",
                     t,
                     {arrays(fluid, 0), arrays(boundary, 1)}
                 )
             );
             sphH5PartWriter::writeXdmf
             (
-                time_.path()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
+                time_.globalPath()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
             );
             timing << ", hdf5 " << timer.elapsedTime() << " s";
         }

@@ -61,7 +61,11 @@ private:
 
 public:
 
-    //- Write the particles at the current time in the chosen formats;
+    //- Whether any format beside the cloud is chosen
+    bool active() const { return vtk_ || hdf5_; }
+
+    //- Write the particles at the current time in the chosen formats
+    //  into the case (in parallel the master, given every particle);
     //  returns what was written with its wall time, for the log
     string write(const sphParticles& fluid, const sphParticles& boundary);
 

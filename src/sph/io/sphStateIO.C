@@ -333,9 +333,12 @@ void Foam::sphStateIO::writeState(const fvMesh& mesh, const dictionary& state)
 
 bool Foam::sphStateIO::stateExists(const fvMesh& mesh)
 {
-    return stateIO(mesh, "uniform", "sphState").typeHeaderOk<IOdictionary>
+    // On every rank (each writes its own, last; OpenFOAM would look at
+    // the master's only)
+    return returnReduce
     (
-        true
+        isFile(stateIO(mesh, "uniform", "sphState").objectPath()),
+        andOp<bool>()
     );
 }
 

@@ -9,6 +9,7 @@
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
+#include "clockTime.H"
 
 namespace
 {
@@ -79,9 +80,14 @@ void appendParticles(Istream& is, sphParticles& s, const bool halo)
 }
 
 
+//- Bytes of one particle's state on the wire
+constexpr double particleBytes =
+    3*sizeof(vector) + 3*sizeof(scalar) + sizeof(label);
+
 //- Send the particles of from listed per rank, append what arrives to
-//  to (which may be from: everything is sent before anything arrives)
-void exchange
+//  to (which may be from: everything is sent before anything arrives);
+//  returns the bytes sent
+double exchange
 (
     const labelListList& sendIdx,
     const sphParticles& from,
@@ -90,12 +96,14 @@ void exchange
 )
 {
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    double bytes = 0;
     forAll(sendIdx, proci)
     {
         if (proci != Pstream::myProcNo() && sendIdx[proci].size())
         {
             UOPstream os(proci, buffers);
             writeParticles(os, from, sendIdx[proci]);
+            bytes += particleBytes*sendIdx[proci].size();
         }
     }
     labelList recvSizes;
@@ -108,6 +116,7 @@ void exchange
             appendParticles(is, to, asHalo);
         }
     }
+    return bytes;
 }
 
 
@@ -137,7 +146,9 @@ Foam::sphDecomposition::sphDecomposition
     haloLayers_(haloLayers),
     cellOwner_(),
     haloRanks_(),
-    needed_()
+    needed_(),
+    exchangeSeconds_(0),
+    bytesSent_(0)
 {
     assignCells(seeding);
     findHaloRanks();
@@ -293,12 +304,14 @@ void Foam::sphDecomposition::setBoundaryExchange(const sphParticles& boundary)
 
 void Foam::sphDecomposition::refreshBoundary(sphParticles& boundary) const
 {
+    const clockTime timer;
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     forAll(boundarySend_, rank)
     {
         if (boundarySend_[rank].size())
         {
             const labelList& idx = boundarySend_[rank];
+            bytesSent_ += 2*sizeof(scalar)*idx.size();
             UOPstream os(rank, buffers);
             os  << scalarField(UIndirectList<scalar>(boundary.rho, idx))
                 << scalarField(UIndirectList<scalar>(boundary.rhoPrev, idx));
@@ -319,11 +332,13 @@ void Foam::sphDecomposition::refreshBoundary(sphParticles& boundary) const
             }
         }
     }
+    exchangeSeconds_ += timer.elapsedTime();
 }
 
 
 void Foam::sphDecomposition::exchangeFluid(sphParticles& fluid) const
 {
+    const clockTime timer;
     const label me = Pstream::myProcNo();
     const label nRanks = Pstream::nProcs();
 
@@ -349,7 +364,7 @@ void Foam::sphDecomposition::exchangeFluid(sphParticles& fluid) const
         }
         sphParticles kept(fluid);
         kept.reorder(stay);
-        exchange(transferred(leaving), fluid, kept, false);
+        bytesSent_ += exchange(transferred(leaving), fluid, kept, false);
         fluid = std::move(kept);
     }
 
@@ -362,7 +377,28 @@ void Foam::sphDecomposition::exchangeFluid(sphParticles& fluid) const
             halo[rank].append(i);
         }
     }
-    exchange(transferred(halo), fluid, fluid, true);
+    bytesSent_ += exchange(transferred(halo), fluid, fluid, true);
+    exchangeSeconds_ += timer.elapsedTime();
+}
+
+
+Foam::sphParticles Foam::sphDecomposition::gatheredOnMaster
+(
+    const sphParticles& owned
+)
+{
+    labelListList sendIdx(Pstream::nProcs());
+    sphParticles result;
+    if (Pstream::master())
+    {
+        result = owned;
+    }
+    else
+    {
+        sendIdx[Pstream::masterNo()] = identity(owned.size());
+    }
+    exchange(sendIdx, owned, result, false);
+    return result;
 }
 
 

@@ -69,6 +69,10 @@ class sphDecomposition
         labelListList boundarySend_;
         labelListList boundaryRecv_;
 
+        //- What the exchanges cost this rank: wall time and bytes sent
+        mutable double exchangeSeconds_;
+        mutable double bytesSent_;
+
 
     // Private Member Functions
 
@@ -96,6 +100,11 @@ public:
 
         label haloLayers() const { return haloLayers_; }
 
+        //- Wall time this rank spent in the exchanges, and the bytes it
+        //  sent, since the start
+        double exchangeSeconds() const { return exchangeSeconds_; }
+        double bytesSent() const { return bytesSent_; }
+
         //- Rank owning position p
         label owner(const point& p) const
         {
@@ -122,6 +131,11 @@ public:
 
         //- This rank's particles only (copies)
         static sphParticles owned(const sphParticles& particles);
+
+        //- Every rank's particles (given without halos) on the master,
+        //  in rank order; empty on the other ranks. Their state only:
+        //  the derived arrays are to be recomputed.
+        static sphParticles gatheredOnMaster(const sphParticles& owned);
 };
 
 

@@ -705,10 +705,32 @@ void Foam::sphSolver::write()
     state.add("nBoundary", nParticles(s.boundary));
     sphStateIO::writeState(mesh_, state);
     const double foamSeconds = timer.elapsedTime();
-    const string others =
-        Pstream::parRun()
-      ? formats_.write(*fluid, sphDecomposition::owned(s.boundary))
-      : formats_.write(s.fluid, s.boundary);
+    string others;
+    if (Pstream::parRun() && formats_.active())
+    {
+        // One file per time as in serial, in its order (gathered on the
+        // master, sorted by cell and id)
+        sphParticles F = sphDecomposition::gatheredOnMaster(*fluid);
+        sphParticles B =
+            sphDecomposition::gatheredOnMaster
+            (
+                sphDecomposition::owned(s.boundary)
+            );
+        for (sphParticles* P : {&F, &B})
+        {
+            cellLinkedList(seeding_->latticeBox(), s.kernel->support())
+                .build(*P);
+            forAll(P->rho, i)
+            {
+                P->p[i] = s.eos.p(P->rho[i]);
+            }
+        }
+        others = formats_.write(F, B);
+    }
+    else
+    {
+        others = formats_.write(s.fluid, s.boundary);
+    }
 
     Info<< "Writing " << cloudName_ << " at time " << runTime_.timeName()
         << ": " << nParticles(*fluid) << " particles (foam " << foamSeconds
@@ -816,18 +838,31 @@ void Foam::sphSolver::reportPerformance() const
     tensorField sumMoment;
     sphInteraction::kernelSums(s, sumW, sumGradW, sumMoment, nNeighbours);
 
-    const label nF = s.fluid.size();
-    const label nB = s.boundary.size();
+    // Over all ranks: particles without the halos, the longest loop,
+    // the CPU time of all ranks, memory per particle of all ranks
+    const label nF = nParticles(s.fluid);
+    const label nB = nParticles(s.boundary);
+    const label nHalo =
+        returnReduce(s.fluid.size() + s.boundary.size(), sumOp<label>())
+      - nF - nB;
     const double particleSteps = double(nF)*stepsThisRun_;
     const double allParticleSteps = double(nF + nB)*stepsThisRun_;
+    const double loopSeconds = returnReduce(loopSeconds_, maxOp<double>());
+    const double loopCpuSeconds =
+        returnReduce(loopCpuSeconds_, sumOp<double>());
 
-    // Memory held per particle: particle arrays, rates with their
-    // workspace, cell lists, mask
-    const double bytes =
-        double(nF + nB)*sphParticles::bytesPerParticle()
+    // Memory held per particle: particle arrays (halos too), rates with
+    // their workspace, cell lists, mask
+    const double bytes = returnReduce
+    (
+        double(s.fluid.size() + s.boundary.size())
+       *sphParticles::bytesPerParticle()
       + rates_.byteSize()
       + s.fluidCells.byteSize() + s.boundaryCells.byteSize()
-      + seeding_->mask.size();
+      + seeding_->mask.size(),
+        sumOp<double>()
+    );
+    const double peak = returnReduce(peakMemory(), sumOp<double>());
 
     int nThreads = 1;
     #ifdef _OPENMP
@@ -835,24 +870,41 @@ void Foam::sphSolver::reportPerformance() const
     #endif
 
     Info<< "Performance (fluid particle-steps unless said):" << nl
-        << "    threads                 " << nThreads << nl
+        << "    ranks                   " << Pstream::nProcs() << nl
+        << "    threads                 " << nThreads
+        << (Pstream::parRun() ? " per rank" : "") << nl
         << "    fluid particles         " << nF << nl
-        << "    boundary particles      " << nB << nl
-        << "    neighbours per fluid    "
-        << (nF ? sum(nNeighbours)/nF : 0) << nl
+        << "    boundary particles      " << nB << nl;
+    if (Pstream::parRun())
+    {
+        const sphDecomposition& d = decomposition_();
+        const double exchange =
+            returnReduce(d.exchangeSeconds(), maxOp<double>());
+        const double bytes =
+            returnReduce(d.bytesSent(), sumOp<double>())/Pstream::nProcs();
+        Info<< "    halo particles          " << nHalo << nl
+            << "    exchange wall time      " << exchange << " s ("
+            << (loopSeconds > 0 ? 100*exchange/loopSeconds : 0)
+            << " % of the loop; the slowest rank)" << nl
+            << "    bytes sent per rank per step "
+            << (stepsThisRun_ ? bytes/stepsThisRun_ : 0) << nl;
+    }
+    Info<< "    neighbours per fluid    "
+        << (s.fluid.size() ? sum(nNeighbours)/s.fluid.size() : 0)
+        << (Pstream::parRun() ? " (master)" : "") << nl
         << "    steps                   " << stepsThisRun_ << nl
-        << "    loop wall time          " << loopSeconds_ << " s" << nl
-        << "    loop CPU time           " << loopCpuSeconds_ << " s" << nl
+        << "    loop wall time          " << loopSeconds << " s" << nl
+        << "    loop CPU time           " << loopCpuSeconds << " s" << nl
         << "    particle-steps/s (wall) "
-        << (loopSeconds_ > 0 ? particleSteps/loopSeconds_ : 0) << nl
+        << (loopSeconds > 0 ? particleSteps/loopSeconds : 0) << nl
         << "    particle-steps/CPU-s    "
-        << (loopCpuSeconds_ > 0 ? particleSteps/loopCpuSeconds_ : 0) << nl
+        << (loopCpuSeconds > 0 ? particleSteps/loopCpuSeconds : 0) << nl
         << "    all particle-steps/CPU-s "
-        << (loopCpuSeconds_ > 0 ? allParticleSteps/loopCpuSeconds_ : 0)
+        << (loopCpuSeconds > 0 ? allParticleSteps/loopCpuSeconds : 0)
         << "  (fluid + boundary, as DualSPHysics counts)" << nl
         << "    bytes per particle      " << bytes/max(nF + nB, 1) << nl
         << "    peak memory per particle "
-        << peakMemory()/max(nF + nB, 1) << " bytes" << nl << endl;
+        << peak/max(nF + nB, 1) << " bytes" << nl << endl;
 }
 
 
