@@ -101,7 +101,7 @@ TEST_CASE("fourtakas diffusion vanishes in water at rest, molteni does not", "[d
     const scalar H = n*dx;
     scalarField drhoF, drhoM, drhoN;
 
-    for (const word& model : {"fourtakas", "molteni", "none"})
+    for (const word model : {"fourtakas", "molteni", "none"})
     {
         const dictionary dict
         (

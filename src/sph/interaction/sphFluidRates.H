@@ -286,6 +286,19 @@ void fluidRates
         reduction(min:dtForce) reduction(min:dtViscous)
     for (label i = 0; i < nF; ++i)
     {
+        if (F.halo[i])
+        {
+            // A halo's rates would be thrown away (and its neighbours are
+            // not all here): its state comes from its owner before use
+            rates.dudt[i] = g;
+            rates.drdt[i] = F.u[i];
+            rates.drhodtFluid[i] = 0;
+            if (diffusion)
+            {
+                rates.diffusionDiagonal[i] = 0;
+            }
+            continue;
+        }
         typedef pairScalar T;
         pairParticle I;
         I.x = PF.x[i];
@@ -360,17 +373,12 @@ void fluidRates
             rates.diffusionDiagonal[i] = diagi;
         }
 
-        // A halo particle's neighbours are not all here: its rates are
-        // only kept until its owner's arrive
         const scalar magA = mag(a);
-        if (!F.halo[i])
+        if (magA > 0)
         {
-            if (magA > 0)
-            {
-                dtForce = min(dtForce, std::sqrt(h/magA));
-            }
-            dtViscous = min(dtViscous, h/(ci + maxMui));
+            dtForce = min(dtForce, std::sqrt(h/magA));
         }
+        dtViscous = min(dtViscous, h/(ci + maxMui));
     }
 
     rates.dtForce = dtForce;

@@ -128,6 +128,12 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
     for (label i = 0; i < nB; ++i)
     {
         scalar drho = 0;
+        if (s.boundary.halo[i])
+        {
+            // Its owner's density arrives before it is used
+            rates.drhodtBoundary[i] = 0;
+            continue;
+        }
         forPairsWithin
         (
             s.fluidCells, s.boundary.cell[i], rB[i], rF, supp2,

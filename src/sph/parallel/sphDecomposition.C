@@ -10,6 +10,7 @@
 #include "UIPstream.H"
 #include "UOPstream.H"
 #include "clockTime.H"
+#include "PtrList.H"
 
 namespace
 {
@@ -56,33 +57,94 @@ void writeParticles
 }
 
 
-//- Append the particles of is to s, as halos or as particles of this rank
-void appendParticles(Istream& is, sphParticles& s, const bool halo)
+//- The state of particles as it travels
+struct travelling
 {
-    vectorField r(is), u(is), uPrev(is);
-    scalarField rho(is), rhoPrev(is), m(is);
-    labelList id(is);
-    const label n0 = s.size();
-    s.setSize(n0 + r.size());
-    forAll(r, k)
-    {
-        const label i = n0 + k;
-        s.r[i] = r[k];
-        s.u[i] = u[k];
-        s.uPrev[i] = uPrev[k];
-        s.rho[i] = rho[k];
-        s.rhoPrev[i] = rhoPrev[k];
-        s.m[i] = m[k];
-        s.id[i] = id[k];
-        s.patch[i] = -1;
-        s.halo[i] = halo;
-    }
-}
+    vectorField r, u, uPrev;
+    scalarField rho, rhoPrev, m;
+    labelList id;
+
+    explicit travelling(Istream& is)
+    :
+        r(is), u(is), uPrev(is), rho(is), rhoPrev(is), m(is), id(is)
+    {}
+};
 
 
 //- Bytes of one particle's state on the wire
 constexpr double particleBytes =
     3*sizeof(vector) + 3*sizeof(scalar) + sizeof(label);
+
+
+//- The particles of from listed per rank, into the buffers (sent by
+//  finishedSends); returns the bytes
+double send
+(
+    const labelListList& sendIdx,
+    const sphParticles& from,
+    PstreamBuffers& buffers
+)
+{
+    double bytes = 0;
+    forAll(sendIdx, proci)
+    {
+        if (proci != Pstream::myProcNo() && sendIdx[proci].size())
+        {
+            UOPstream os(proci, buffers);
+            writeParticles(os, from, sendIdx[proci]);
+            bytes += particleBytes*sendIdx[proci].size();
+        }
+    }
+    return bytes;
+}
+
+
+//- What arrived, appended to s in rank order (one resize), as halos or
+//  as particles of this rank
+void receive
+(
+    PstreamBuffers& buffers,
+    const labelList& recvSizes,
+    sphParticles& s,
+    const bool halo
+)
+{
+    PtrList<travelling> arrived(recvSizes.size());
+    label n = s.size();
+    forAll(recvSizes, proci)
+    {
+        if (proci != Pstream::myProcNo() && recvSizes[proci])
+        {
+            UIPstream is(proci, buffers);
+            arrived.set(proci, new travelling(is));
+            n += arrived[proci].r.size();
+        }
+    }
+    label i = s.size();
+    s.setSize(n);
+    forAll(arrived, proci)
+    {
+        if (!arrived.set(proci))
+        {
+            continue;
+        }
+        const travelling& t = arrived[proci];
+        forAll(t.r, k)
+        {
+            s.r[i] = t.r[k];
+            s.u[i] = t.u[k];
+            s.uPrev[i] = t.uPrev[k];
+            s.rho[i] = t.rho[k];
+            s.rhoPrev[i] = t.rhoPrev[k];
+            s.m[i] = t.m[k];
+            s.id[i] = t.id[k];
+            s.patch[i] = -1;
+            s.halo[i] = halo;
+            ++i;
+        }
+    }
+}
+
 
 //- Send the particles of from listed per rank, append what arrives to
 //  to (which may be from: everything is sent before anything arrives);
@@ -96,26 +158,10 @@ double exchange
 )
 {
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    double bytes = 0;
-    forAll(sendIdx, proci)
-    {
-        if (proci != Pstream::myProcNo() && sendIdx[proci].size())
-        {
-            UOPstream os(proci, buffers);
-            writeParticles(os, from, sendIdx[proci]);
-            bytes += particleBytes*sendIdx[proci].size();
-        }
-    }
+    const double bytes = send(sendIdx, from, buffers);
     labelList recvSizes;
     buffers.finishedSends(recvSizes);
-    forAll(recvSizes, proci)
-    {
-        if (proci != Pstream::myProcNo() && recvSizes[proci])
-        {
-            UIPstream is(proci, buffers);
-            appendParticles(is, to, asHalo);
-        }
-    }
+    receive(buffers, recvSizes, to, asHalo);
     return bytes;
 }
 
@@ -362,10 +408,16 @@ void Foam::sphDecomposition::exchangeFluid(sphParticles& fluid) const
                 leaving[rank].append(i);
             }
         }
-        sphParticles kept(fluid);
-        kept.reorder(stay);
-        bytesSent_ += exchange(transferred(leaving), fluid, kept, false);
-        fluid = std::move(kept);
+        // Sent before the list is cut down to the particles that stay
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        bytesSent_ += send(transferred(leaving), fluid, buffers);
+        labelList recvSizes;
+        buffers.finishedSends(recvSizes);
+        if (stay.size() < fluid.size())
+        {
+            fluid.reorder(stay);
+        }
+        receive(buffers, recvSizes, fluid, false);
     }
 
     // Copies of the particles in cells other ranks hold as halos

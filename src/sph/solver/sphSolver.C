@@ -878,14 +878,20 @@ void Foam::sphSolver::reportPerformance() const
     if (Pstream::parRun())
     {
         const sphDecomposition& d = decomposition_();
-        const double exchange =
+        // The busiest rank waits least in the exchanges: its time is
+        // their cost; the others' includes waiting for it
+        const double least =
+            returnReduce(d.exchangeSeconds(), minOp<double>());
+        const double most =
             returnReduce(d.exchangeSeconds(), maxOp<double>());
         const double bytes =
             returnReduce(d.bytesSent(), sumOp<double>())/Pstream::nProcs();
+        const double share = loopSeconds > 0 ? 100/loopSeconds : 0;
         Info<< "    halo particles          " << nHalo << nl
-            << "    exchange wall time      " << exchange << " s ("
-            << (loopSeconds > 0 ? 100*exchange/loopSeconds : 0)
-            << " % of the loop; the slowest rank)" << nl
+            << "    exchange wall time      " << least << " s ("
+            << share*least << " % of the loop) on the busiest rank, "
+            << most << " s (" << share*most << " %, waiting too) at most"
+            << nl
             << "    bytes sent per rank per step "
             << (stepsThisRun_ ? bytes/stepsThisRun_ : 0) << nl;
     }
