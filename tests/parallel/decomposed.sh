@@ -29,10 +29,7 @@ export OMP_NUM_THREADS=1
 makeCase()
 {
     local case
-    case="$(prepareCase "$tutorials/damBreak" "$1")" || return 1
-    setEntry "$case" constant/sphProperties dx 0.005
-    setEntry "$case" system/controlDict endTime "$2"
-    setEntry "$case" system/controlDict writeInterval "$halfTime"
+    case="$(damBreakCase "$1" "$2" "$halfTime")" || return 1
     setEntry "$case" system/controlDict writePrecision 17
     # The force on the walls beside the tutorial's probes, gauges, front
     # and volume: every sampling kind of the function objects
@@ -45,21 +42,8 @@ makeCase()
 # serial run's
 sameFunctionObjects()
 {
-    local f n=0 diffs=""
-    for f in $(cd "$serial" && find postProcessing -type f | sort)
-    do
-        n=$((n + 1))
-        cmp -s "$serial/$f" "$2/$f" || diffs="$diffs $f"
-    done
-    if [ "$n" -lt 6 ]
-    then
-        fail "$1" "only $n function-object files in the serial run"
-    elif [ -z "$diffs" ]
-    then
-        pass "$1 ($n files)"
-    else
-        fail "$1" "files differ or are missing:$diffs"
-    fi
+    sameFiles "$1" "$serial" "$2" 6 \
+        $(cd "$serial" && find postProcessing -type f | sort)
 }
 
 # decompose CASE METHOD N [ARGS]: system/decomposeParDict and decomposePar;
@@ -81,6 +65,14 @@ EOF2
 same()
 {
     runChecker "$1" "$testLib/checkSameParticles.py" "$@"
+}
+
+# continueTo CASE N: on from its latest time to the end, on N ranks
+continueTo()
+{
+    setEntry "$1" system/controlDict startFrom latestTime
+    setEntry "$1" system/controlDict endTime $endTime
+    runParallel "$1" "$2"
 }
 
 serial="$(makeCase serial $endTime)" || exit 1
@@ -155,9 +147,7 @@ runChecker "VTK and HDF5 files on 2 ranks" "$testLib/checkSameFormats.py" \
 restart="$(makeCase parallelRestart $halfTime)" || exit 1
 decompose "$restart" simple 2
 runParallel "$restart" 2
-setEntry "$restart" system/controlDict startFrom latestTime
-setEntry "$restart" system/controlDict endTime $endTime
-runParallel "$restart" 2
+continueTo "$restart" 2
 check "parallel restart reads the processor folders" \
     grep -q "Restart from sphCloud at time $halfTime" "$restart/log.sphFoam"
 same "parallel restart equals the serial run" "$serial" "$restart" $endTime
@@ -166,9 +156,7 @@ same "parallel restart equals the serial run" "$serial" "$restart" $endTime
 toParallel="$(makeCase serialToParallel $halfTime)" || exit 1
 runSolver "$toParallel"
 decompose "$toParallel" hierarchical 3 -latestTime
-setEntry "$toParallel" system/controlDict startFrom latestTime
-setEntry "$toParallel" system/controlDict endTime $endTime
-runParallel "$toParallel" 3
+continueTo "$toParallel" 3
 same "serial time decomposed, continued in parallel, equals the serial run" \
     "$serial" "$toParallel" $endTime
 
@@ -219,9 +207,7 @@ else
     fail "stopAtWriteNowSignal on 2 ranks: written at the signal, status 0" \
         "status $rc, last write '$stopped'"
 fi
-setEntry "$signalled" system/controlDict startFrom latestTime
-setEntry "$signalled" system/controlDict endTime $endTime
-runParallel "$signalled" 2
+continueTo "$signalled" 2
 same "continued after the signal equals the serial run" \
     "$serial" "$signalled" $endTime
 

@@ -15,41 +15,20 @@ plan 28
 endTime=0.1
 halfTime=0.05
 
-makeCase()
-{
-    local case
-    case="$(prepareCase "$tutorials/damBreak" "$1")" || return 1
-    setEntry "$case" constant/sphProperties dx 0.005
-    setEntry "$case" system/controlDict endTime "$2"
-    setEntry "$case" system/controlDict writeInterval "$halfTime"
-    echo "$case"
-}
+makeCase() { damBreakCase "$1" "$2" "$halfTime"; }
 
 # sameResults NAME CASE_A CASE_B TIME: every sphFoam file of TIME equal
 sameResults()
 {
-    local name="$1" a="$2/$4" b="$3/$4" f n=0 diffs=""
+    local name="$1" a="$2/$4" b="$3/$4"
     if [ ! -d "$a/lagrangian/sphCloud" ] || [ ! -d "$b/lagrangian/sphCloud" ]
     then
         fail "$name" "no cloud at time $4"
         return
     fi
-    for f in "$a"/lagrangian/sphCloud/* "$a"/uniform/sphBoundary/* \
-        "$a"/uniform/sphState
-    do
-        f="${f#$a/}"
-        n=$((n + 1))
-        cmp -s "$a/$f" "$b/$f" || diffs="$diffs $f"
-    done
-    if [ "$n" -lt 12 ]
-    then
-        fail "$name" "only $n files to compare in $a"
-    elif [ -z "$diffs" ]
-    then
-        pass "$name ($n files)"
-    else
-        fail "$name" "files differ:$diffs"
-    fi
+    sameFiles "$name" "$a" "$b" 12 \
+        $(cd "$a" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
+            uniform/sphState)
 }
 
 one="$(makeCase threads1 $endTime)" || exit 1
