@@ -43,7 +43,8 @@ bool Foam::functionObjects::sphWaterVolume::measure
     }
     const sphParticles& F = s->fluid;
     const scalar d = sphSampling::depth(mesh_);
-    volume = d*sphSampling::sumByCell(s->fluidCells, F, scalarField(F.m/F.rho));
+    const scalarField V(F.m/F.rho);
+    volume = d*sphSampling::sumByCell(s->fluidCells, F, V);
     mass = d*sphSampling::sumByCell(s->fluidCells, F, F.m);
     return true;
 }

@@ -55,14 +55,16 @@ Foam::sphOutputFormats::sphOutputFormats
     const scalar t0 = time.value() + 0.5*SMALL;
     if (vtk_)
     {
-        for (const auto& e : sphVTKWriter::readPvd(time.globalPath()/"VTK/sphFoam.pvd"))
+        const fileName pvd(time.globalPath()/"VTK/sphFoam.pvd");
+        for (const auto& e : sphVTKWriter::readPvd(pvd))
         {
             if (e.time <= t0) vtkSeries_.push_back(e);
         }
     }
     if (hdf5_)
     {
-        h5Steps_ = sphH5PartWriter::steps(time.globalPath()/"sphFoam.h5part", t0);
+        h5Steps_ =
+            sphH5PartWriter::steps(time.globalPath()/"sphFoam.h5part", t0);
     }
 }
 

@@ -238,7 +238,10 @@ void Foam::sphStateIO::writeBoundary
         Pstream::gatherList(rhoPrevs);
         Pstream::scatterList(rhoPrevs);
     }
-    const labelList id(ListListOps::combine<labelList>(ids, accessOp<labelList>()));
+    const labelList id
+    (
+        ListListOps::combine<labelList>(ids, accessOp<labelList>())
+    );
     const scalarField rho
     (
         ListListOps::combine<scalarField>(rhos, accessOp<scalarField>())
