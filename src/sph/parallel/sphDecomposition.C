@@ -338,13 +338,8 @@ void Foam::sphDecomposition::setBoundaryExchange(const sphParticles& boundary)
             }
         }
     }
-    boundarySend_.setSize(nRanks);
-    boundaryRecv_.setSize(nRanks);
-    forAll(send, rank)
-    {
-        boundarySend_[rank].transfer(send[rank]);
-        boundaryRecv_[rank].transfer(recv[rank]);
-    }
+    boundarySend_ = transferred(send);
+    boundaryRecv_ = transferred(recv);
 }
 
 
