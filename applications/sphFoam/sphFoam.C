@@ -23,6 +23,7 @@ Description
 #include "fvCFD.H"
 #include "sphSolver.H"
 #include "sphTime.H"
+#include "unevenTimes.H"
 
 int main(int argc, char *argv[])
 {
@@ -39,6 +40,7 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+    setAsideUnevenTimes(args);
     Info<< "Create time\n" << endl;
     sphTime runTime(Time::controlDictName, args);
     #include "createMesh.H"

@@ -12,10 +12,14 @@
 # a serial time decomposed and continued in parallel, a parallel time
 # reconstructed and continued in serial, each equal to the uninterrupted
 # serial run; so is a run stopped by OpenFOAM's stopAtWriteNowSignal and
-# continued. A decomposition that does not match -np stops with
-# OpenFOAM's error on every rank.
+# continued; so is a run killed with SIGKILL, restarted from uneven
+# processor folders and from a time one rank did not finish. VTK: one
+# piece per rank joined by a .pvtp; HDF5 written by every rank; ParaView
+# reads the decomposed case, the .pvd and the .xmf. Bad input stops every rank with a
+# clear error: a decomposition that does not match -np (OpenFOAM's), a
+# processor folder without its cloud, a cloud outside its mesh.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 23
+plan 33
 
 endTime=0.1
 halfTime=0.05
@@ -129,7 +133,8 @@ reconstructPar -case "$testRunDir/hierarchical3" -latestTime \
 same "reconstructPar: the cloud equals the serial run's" \
     "$serial" "$testRunDir/hierarchical3" $endTime
 
-# VTK and HDF5: one file per time, in the case, as in serial
+# VTK: a piece per rank and a .pvtp joining them, holding the serial
+# run's particles; HDF5: one file, as in serial
 formatsSerial="$(makeCase formatsSerial $endTime)" || exit 1
 formatsParallel="$(makeCase formatsParallel $endTime)" || exit 1
 for c in "$formatsSerial" "$formatsParallel"
@@ -142,6 +147,9 @@ runParallel "$formatsParallel" 2
 runChecker "VTK and HDF5 files on 2 ranks" "$testLib/checkSameFormats.py" \
     "VTK and HDF5 files on 2 ranks equal the serial run's" \
     "$formatsSerial" "$formatsParallel"
+runChecker "ParaView on the parallel run" \
+    --with "$SPHFOAM_PROJECT_DIR/etc/pvpython" \
+    "$testLib/paraviewParallelCheck.py" "$formatsParallel" $endTime
 
 # A parallel run restarted from its processor folders
 restart="$(makeCase parallelRestart $halfTime)" || exit 1
@@ -187,17 +195,11 @@ EOF2
 decompose "$signalled" simple 2
 runParallel "$signalled" 2 &
 runner=$!
-for i in $(seq 1 6000)
-do
-    grep -q "^Writing sphCloud at time $halfTime:" \
-        "$signalled/log.sphFoam" 2> /dev/null && break
-    sleep 0.01
-done
+waitForWrite "$signalled" $halfTime
 pkill -USR1 -f "^mpirun .*-case $signalled " 2> /dev/null
 wait $runner
 rc=$?
-stopped="$(grep "^Writing sphCloud at time" "$signalled/log.sphFoam" \
-    | tail -n 1 | sed 's/^Writing sphCloud at time \([^:]*\):.*/\1/')"
+stopped="$(lastWrite "$signalled/log.sphFoam")"
 if [ "$rc" -eq 0 ] && grep -qw "^End" "$signalled/log.sphFoam" \
     && [ "$stopped" != "$halfTime" ] && [ -n "$stopped" ] \
     && awk -v t="$stopped" -v e=$endTime 'BEGIN { exit !(t < e) }'
@@ -226,3 +228,99 @@ else
     fail "-np 3 on 2 processor folders fails with OpenFOAM's error" \
         "$(grep -m1 -A2 'FATAL' "$mismatch/log.sphFoam")"
 fi
+
+# expectParallelFailure NAME CASE N PATTERN: sphFoam on N ranks fails (not
+# by the time limit: every rank exits) and the log holds the pattern
+expectParallelFailure()
+{
+    local rc
+    runParallel "$2" "$3"
+    rc=$?
+    if [ "$rc" -eq 0 ]
+    then
+        fail "$1" "sphFoam succeeded"
+    elif [ "$rc" -eq 124 ]
+    then
+        fail "$1" "the ranks hung until the time limit"
+    elif grep -qF -- "$4" "$2/log.sphFoam"
+    then
+        pass "$1"
+    else
+        fail "$1" "$(grep -m1 -A4 'FATAL' "$2/log.sphFoam" | tr '\n' ' ')"
+    fi
+}
+
+# A processor folder whose time has lost its cloud: refused (the count of
+# particles over the ranks is not the state's), on every rank; so is a
+# cloud that does not match the mesh (one particle moved 10 m away)
+noCloud="$(makeCase noCloud $halfTime)" || exit 1
+decompose "$noCloud" simple 2
+runParallel "$noCloud" 2
+setEntry "$noCloud" system/controlDict startFrom latestTime
+setEntry "$noCloud" system/controlDict endTime $endTime
+outside="$testRunDir/outsideMesh"
+rm -rf "$outside"
+cp -r "$noCloud" "$outside"
+rm -r "$noCloud/processor0/$halfTime/lagrangian"
+expectParallelFailure "a processor folder without its cloud is refused" \
+    "$noCloud" 2 "the run's state expects"
+/usr/bin/python3 - "$outside/processor0/$halfTime/lagrangian/sphCloud/position" <<'EOF2'
+import re, sys
+path = sys.argv[1]
+text = open(path).read()
+text = re.sub(r"\n\(([-0-9.e+]+) ",
+              lambda m: "\n(%r " % (float(m.group(1)) + 10), text, count=1)
+open(path, "w").write(text)
+EOF2
+expectParallelFailure "a cloud outside its mesh is refused" \
+    "$outside" 2 "does not match the mesh"
+
+# Killed (SIGKILL on every rank) after the write at $endTime, with rank 1
+# killed before it made that time (its folder removed): the ranks' latest
+# times differ, which OpenFOAM refuses ("Start time is not the same for all
+# processors"); sphFoam sets rank 0's later time aside, with a warning,
+# and continues from $halfTime to the serial run's particles. Then the
+# latest time on one rank without its state (written last): passed over
+# as well
+killed="$(makeCase killedParallel 1)" || exit 1
+decompose "$killed" simple 2
+runParallel "$killed" 2 &
+runner=$!
+waitForWrite "$killed" $endTime
+pkill -9 -f "sphFoam -case $killed -parallel" 2> /dev/null
+wait $runner
+cp "$killed/log.sphFoam" "$killed/log.sphFoam.killed"
+if grep -qw "^End" "$killed/log.sphFoam.killed"
+then
+    fail "SIGKILL stops the parallel run before its end" "it finished first"
+else
+    pass "SIGKILL stops the parallel run before its end"
+fi
+# Whatever rank 1 wrote after $halfTime, as if it had been killed first
+for t in $(ls "$killed/processor1")
+do
+    if awk -v t="$t" -v h=$halfTime 'BEGIN { exit !(t + 0 > h + 0) }' \
+        && [ "$t" != constant ]
+    then
+        rm -r "$killed/processor1/$t"
+    fi
+done
+continueTo "$killed" 2
+if grep -q "Restart from sphCloud at time $halfTime," "$killed/log.sphFoam" \
+    && grep -q "renamed to $endTime.incomplete" "$killed/log.sphFoam" \
+    && [ -d "$killed/processor0/$endTime.incomplete" ]
+then
+    pass "uneven latest times: set aside with a warning, restart from $halfTime"
+else
+    fail "uneven latest times: set aside with a warning, restart from $halfTime" \
+        "$(grep -m1 -A3 'Restart\|FATAL\|Warning' "$killed/log.sphFoam" \
+            | tr '\n' ' ')"
+fi
+same "restart after SIGKILL and uneven times equals the serial run" \
+    "$serial" "$killed" $endTime
+rm "$killed/processor1/$endTime/uniform/sphState"
+continueTo "$killed" 2
+check "a latest time one rank did not finish is passed over" \
+    grep -q "Restart from sphCloud at time $halfTime," "$killed/log.sphFoam"
+same "restart from the time before equals the serial run" \
+    "$serial" "$killed" $endTime

@@ -99,17 +99,6 @@ fi
 runChecker "binary cloud" "$testLib/checkSameCloud.py" "$two" "$binaryRun" \
     $endTime
 
-# waitForWrite CASE TIME: until the running solver has written TIME (30 s
-# at most)
-waitForWrite()
-{
-    local i
-    for i in $(seq 1 3000)
-    do
-        grep -q "^Writing sphCloud at time $2:" "$1/log.sphFoam" && return
-        sleep 0.01
-    done
-}
 
 # Killed with SIGKILL during the run (after its write at $halfTime s),
 # then restarted with startFrom latestTime: it continues from the last time
@@ -129,8 +118,7 @@ else
 fi
 setEntry "$killed" system/controlDict startFrom latestTime
 runSolver "$killed"
-last="$(grep "^Writing sphCloud at time" "$killed/log.sphFoam.killed" \
-    | tail -n 1 | sed 's/^Writing sphCloud at time \([^:]*\):.*/\1/')"
+last="$(lastWrite "$killed/log.sphFoam.killed")"
 if grep -q "Restart from sphCloud at time $last," "$killed/log.sphFoam"
 then
     pass "restart after SIGKILL continues from the last time written ($last)"

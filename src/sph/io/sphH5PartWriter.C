@@ -32,8 +32,20 @@ bool exists(const std::string& path)
 }
 
 
-//- A chunked, compressed dataset in group: values.size()/cols rows of
-//  cols values each
+//- Where this rank's rows go in a dataset, and how they are written
+struct rows
+{
+    //- Rows of the dataset over all ranks
+    hsize_t total;
+    //- This rank's ranges of rows: first row and count
+    std::vector<std::pair<hsize_t, hsize_t>> ranges;
+    //- Dataset transfer properties (collective in parallel)
+    hid_t transfer;
+};
+
+
+//- A chunked, compressed dataset in group: rows.total rows of cols values
+//  each, this rank's values (its ranges' rows in turn) written into it
 template<class Value>
 void writeDataset
 (
@@ -41,10 +53,11 @@ void writeDataset
     const char* name,
     const hid_t type,
     const std::vector<Value>& values,
+    const rows& where,
     const hsize_t cols = 1
 )
 {
-    const hsize_t dims[2] = {values.size()/cols, cols};
+    const hsize_t dims[2] = {where.total, cols};
     const int rank = cols == 1 ? 1 : 2;
     const hid_t space = H5Screate_simple(rank, dims, nullptr);
     const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
@@ -60,12 +73,31 @@ void writeDataset
     check(set >= 0, std::string("cannot create dataset ") + name);
     if (dims[0] > 0)
     {
+        // Every rank takes part, with its rows or with none
+        const hsize_t local[2] = {values.size()/cols, cols};
+        const hid_t memory = H5Screate_simple(rank, local, nullptr);
+        H5Sselect_none(space);
+        for (const auto& r : where.ranges)
+        {
+            if (r.second == 0) continue;
+            const hsize_t start[2] = {r.first, 0};
+            const hsize_t count[2] = {r.second, cols};
+            H5Sselect_hyperslab
+            (
+                space, H5S_SELECT_OR, start, nullptr, count, nullptr
+            );
+        }
+        if (local[0] == 0)
+        {
+            H5Sselect_none(memory);
+        }
         check
         (
-            H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data())
+            H5Dwrite(set, type, memory, space, where.transfer, values.data())
          >= 0,
             std::string("cannot write dataset ") + name
         );
+        H5Sclose(memory);
     }
     H5Dclose(set);
     H5Pclose(props);
@@ -110,21 +142,53 @@ int stepNumber(const Foam::sphSeriesEntry& e)
 }
 
 
-Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
+Foam::sphH5PartWriter::stepLayout Foam::sphH5PartWriter::serialLayout
 (
     const std::string& path,
-    const double time,
     const std::vector<sphParticleArrays>& sets
 )
 {
     const std::vector<sphSeriesEntry> before = steps(path, 1e300);
-    const int number = before.empty() ? 0 : stepNumber(before.back()) + 1;
-    const std::string groupName = "Step#" + std::to_string(number);
+    stepLayout layout;
+    layout.number = before.empty() ? 0 : stepNumber(before.back()) + 1;
+    layout.create = !exists(path);
+    layout.parallel = false;
+    for (const auto& s : sets)
+    {
+        layout.offset.push_back(0);
+        layout.total.push_back(s.n);
+    }
+    return layout;
+}
 
+
+Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
+(
+    const std::string& path,
+    const double time,
+    const std::vector<sphParticleArrays>& sets,
+    const stepLayout& layout
+)
+{
+    const std::string groupName = "Step#" + std::to_string(layout.number);
+
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    const hid_t transfer = H5Pcreate(H5P_DATASET_XFER);
+    if (layout.parallel)
+    {
+        // One file written by every rank through MPI-IO (collective,
+        // which compressed datasets need)
+        check
+        (
+            H5Pset_fapl_mpio(access, MPI_COMM_WORLD, MPI_INFO_NULL) >= 0,
+            "no MPI-IO file access for " + path
+        );
+        H5Pset_dxpl_mpio(transfer, H5FD_MPIO_COLLECTIVE);
+    }
     const hid_t file =
-        exists(path)
-      ? H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT)
-      : H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
+        layout.create
+      ? H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access)
+      : H5Fopen(path.c_str(), H5F_ACC_RDWR, access);
     check(file >= 0, "cannot open " + path);
 
     const hid_t group = H5Gcreate2
@@ -142,9 +206,18 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
     H5Aclose(attr);
     H5Sclose(scalar);
 
-    std::size_t total = 0;
-    for (const auto& s : sets) total += s.n;
-    std::vector<double> v(total);
+    // The sets one after the other, each rank's part of a set at its
+    // offset in it
+    rows where{0, {}, transfer};
+    std::size_t local = 0;
+    for (std::size_t k = 0; k < sets.size(); ++k)
+    {
+        where.ranges.push_back({where.total + layout.offset[k], sets[k].n});
+        where.total += layout.total[k];
+        local += sets[k].n;
+    }
+
+    std::vector<double> v(local);
     auto component = [&](const double* sphParticleArrays::* member, int d, int stride)
     {
         std::size_t k = 0;
@@ -154,29 +227,29 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
         }
         return v;
     };
-    writeDataset(group, "x", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 0, 3));
-    writeDataset(group, "y", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 1, 3));
-    writeDataset(group, "z", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 2, 3));
+    writeDataset(group, "x", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 0, 3), where);
+    writeDataset(group, "y", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 1, 3), where);
+    writeDataset(group, "z", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 2, 3), where);
     // The positions once more as rows (x y z): what the .xmf's XYZ geometry
     // reads, the one ParaView's Xdmf3 readers take (with X_Y_Z they read
     // no points)
     {
-        std::vector<double> xyz(3*total);
+        std::vector<double> xyz(3*local);
         std::size_t k = 0;
         for (const auto& s : sets)
         {
             for (std::size_t i = 0; i < 3*s.n; ++i) xyz[k++] = s.position[i];
         }
-        writeDataset(group, "xyz", H5T_NATIVE_DOUBLE, xyz, 3);
+        writeDataset(group, "xyz", H5T_NATIVE_DOUBLE, xyz, where, 3);
     }
-    writeDataset(group, "Ux", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 0, 3));
-    writeDataset(group, "Uy", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 1, 3));
-    writeDataset(group, "Uz", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 2, 3));
-    writeDataset(group, "p", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::p, 0, 1));
-    writeDataset(group, "rho", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::rho, 0, 1));
-    writeDataset(group, "mass", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::mass, 0, 1));
+    writeDataset(group, "Ux", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 0, 3), where);
+    writeDataset(group, "Uy", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 1, 3), where);
+    writeDataset(group, "Uz", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 2, 3), where);
+    writeDataset(group, "p", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::p, 0, 1), where);
+    writeDataset(group, "rho", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::rho, 0, 1), where);
+    writeDataset(group, "mass", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::mass, 0, 1), where);
 
-    std::vector<int> ids(total), types(total);
+    std::vector<int> ids(local), types(local);
     std::size_t k = 0;
     for (const auto& s : sets)
     {
@@ -186,12 +259,14 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
             types[k] = s.type;
         }
     }
-    writeDataset(group, "id", H5T_NATIVE_INT, ids);
-    writeDataset(group, "type", H5T_NATIVE_INT, types);
+    writeDataset(group, "id", H5T_NATIVE_INT, ids, where);
+    writeDataset(group, "type", H5T_NATIVE_INT, types, where);
 
     H5Gclose(group);
     check(H5Fclose(file) >= 0, "cannot close " + path);
-    return sphSeriesEntry{time, groupName, total};
+    H5Pclose(transfer);
+    H5Pclose(access);
+    return sphSeriesEntry{time, groupName, std::size_t(where.total)};
 }
 
 

@@ -61,7 +61,7 @@ Foam::sphOutputFormats::sphOutputFormats
             if (e.time <= t0) vtkSeries_.push_back(e);
         }
     }
-    if (hdf5_)
+    if (hdf5_ && Pstream::master())
     {
         h5Steps_ =
             sphH5PartWriter::steps(time.globalPath()/"sphFoam.h5part", t0);
@@ -121,59 +121,138 @@ void Foam::sphOutputFormats::writeVtp
 }
 
 
-Foam::string Foam::sphOutputFormats::write
+Foam::string Foam::sphOutputFormats::writeVtk
 (
     const sphParticles& fluid,
     const sphParticles& boundary
 )
 {
-    const scalar t = time_.value();
-    OStringStream timing;
-    if (!Pstream::master())
+    if (!vtk_)
     {
-        return timing.str();
+        return string();
     }
+    const clockTime timer;
+    const fileName dir(time_.globalPath()/"VTK");
+    const word name("sphFoam_" + time_.timeName());
+    const word file(name + (Pstream::parRun() ? ".pvtp" : ".vtp"));
     try
     {
-        if (vtk_)
+        if (Pstream::parRun())
         {
-            const clockTime timer;
-            const fileName dir(time_.globalPath()/"VTK");
+            // Each rank its own piece: no rank holds the whole cloud
+            const word piece("processor" + Foam::name(Pstream::myProcNo()));
+            mkDir(dir/name);
+            writeVtp(dir/name/piece + ".vtp", time_.value(), fluid, boundary);
+            // The summary once every piece is there (a reduction waits
+            // for every rank)
+            const bool written = returnReduce(true, andOp<bool>());
+            if (written && Pstream::master())
+            {
+                std::vector<std::string> pieces;
+                for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+                {
+                    pieces.push_back
+                    (
+                        name + "/processor" + Foam::name(proci) + ".vtp"
+                    );
+                }
+                sphVTKWriter::writePvtp(dir/file, pieces);
+            }
+        }
+        else
+        {
             mkDir(dir);
-            const word name("sphFoam_" + time_.timeName() + ".vtp");
-            writeVtp(dir/name, t, fluid, boundary);
+            writeVtp(dir/file, time_.value(), fluid, boundary);
+        }
+        if (Pstream::master())
+        {
+            const scalar t = time_.value();
             while (!vtkSeries_.empty() && vtkSeries_.back().time >= t)
             {
                 vtkSeries_.pop_back();
             }
-            vtkSeries_.push_back({t, name, std::size_t(fluid.size())});
+            vtkSeries_.push_back({t, file, std::size_t(fluid.size())});
             sphVTKWriter::writePvd(dir/"sphFoam.pvd", vtkSeries_);
-            timing << ", vtk " << timer.elapsedTime() << " s";
-        }
-        if (hdf5_)
-        {
-            const clockTime timer;
-            h5Steps_.push_back
-            (
-                sphH5PartWriter::appendStep
-                (
-                    time_.globalPath()/"sphFoam.h5part",
-                    t,
-                    {arrays(fluid, 0), arrays(boundary, 1)}
-                )
-            );
-            sphH5PartWriter::writeXdmf
-            (
-                time_.globalPath()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
-            );
-            timing << ", hdf5 " << timer.elapsedTime() << " s";
         }
     }
     catch (const std::exception& err)
     {
         FatalErrorInFunction
-            << "Writing the particles at time " << time_.timeName()
+            << "Writing the VTK files at time " << time_.timeName()
             << " failed: " << err.what() << exit(FatalError);
     }
-    return timing.str();
+    return ", vtk " + Foam::name(timer.elapsedTime()) + " s";
+}
+
+
+Foam::string Foam::sphOutputFormats::writeHdf5
+(
+    const sphParticles& fluid,
+    const sphParticles& boundary
+)
+{
+    if (!hdf5_)
+    {
+        return string();
+    }
+    const clockTime timer;
+    const fileName path(time_.globalPath()/"sphFoam.h5part");
+    const std::vector<sphParticleArrays> sets
+    {
+        arrays(fluid, 0), arrays(boundary, 1)
+    };
+    try
+    {
+        sphH5PartWriter::stepLayout layout;
+        if (Pstream::master())
+        {
+            layout = sphH5PartWriter::serialLayout(path, sets);
+        }
+        if (Pstream::parRun())
+        {
+            // The master's step and file; each rank's place in each set
+            // after the ranks before it
+            label number = layout.number;
+            bool create = layout.create;
+            Pstream::scatter(number);
+            Pstream::scatter(create);
+            layout.number = number;
+            layout.create = create;
+            layout.parallel = true;
+            layout.offset.assign(sets.size(), 0);
+            layout.total.assign(sets.size(), 0);
+            for (std::size_t k = 0; k < sets.size(); ++k)
+            {
+                labelList counts(Pstream::nProcs(), 0);
+                counts[Pstream::myProcNo()] = sets[k].n;
+                Pstream::gatherList(counts);
+                Pstream::scatterList(counts);
+                forAll(counts, proci)
+                {
+                    if (proci < Pstream::myProcNo())
+                    {
+                        layout.offset[k] += counts[proci];
+                    }
+                    layout.total[k] += counts[proci];
+                }
+            }
+        }
+        const sphSeriesEntry step =
+            sphH5PartWriter::appendStep(path, time_.value(), sets, layout);
+        if (Pstream::master())
+        {
+            h5Steps_.push_back(step);
+            sphH5PartWriter::writeXdmf
+            (
+                time_.globalPath()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
+            );
+        }
+    }
+    catch (const std::exception& err)
+    {
+        FatalErrorInFunction
+            << "Writing the HDF5 step at time " << time_.timeName()
+            << " failed: " << err.what() << exit(FatalError);
+    }
+    return ", hdf5 " + Foam::name(timer.elapsedTime()) + " s";
 }

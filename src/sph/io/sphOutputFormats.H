@@ -12,9 +12,13 @@ Description
     the cloud is always written, since restarts read it):
 
     - vtk: VTK/sphFoam_<time>.vtp (all particles, every field) and the
-      series VTK/sphFoam.pvd;
+      series VTK/sphFoam.pvd; in parallel every rank writes its particles
+      to VTK/sphFoam_<time>/processor<N>.vtp and the master joins them
+      in VTK/sphFoam_<time>.pvtp, which the series lists;
     - hdf5: sphFoam.h5part (H5Part layout, one step per write time) and
-      sphFoam.xmf (XDMF) in the case folder.
+      sphFoam.xmf (XDMF) in the case folder; in parallel every rank writes
+      its particles into the file (parallel HDF5), after the ranks before
+      it (every rank's fluid, then every rank's boundary particles).
 
     On a restart the series keep only the times up to the start time.
 
@@ -61,13 +65,20 @@ private:
 
 public:
 
-    //- Whether any format beside the cloud is chosen
-    bool active() const { return vtk_ || hdf5_; }
+    //- Whether VTK files are chosen
+    bool vtk() const { return vtk_; }
 
-    //- Write the particles at the current time in the chosen formats
-    //  into the case (in parallel the master, given every particle);
-    //  returns what was written with its wall time, for the log
-    string write(const sphParticles& fluid, const sphParticles& boundary);
+    //- Whether HDF5 files are chosen
+    bool hdf5() const { return hdf5_; }
+
+    //- Write the VTK files of the current time, given this rank's
+    //  particles (every rank calls it); returns the wall time, for the log
+    string writeVtk(const sphParticles& fluid, const sphParticles& boundary);
+
+    //- Write the HDF5 step of the current time, given this rank's
+    //  particles (every rank calls it: one file, parallel HDF5); returns
+    //  the wall time, for the log
+    string writeHdf5(const sphParticles& fluid, const sphParticles& boundary);
 
     //- The VTK PolyData file of one time (for sphToVTK too)
     static void writeVtp

@@ -113,6 +113,48 @@ void Foam::sphVTKWriter::writeVtp
 }
 
 
+void Foam::sphVTKWriter::writePvtp
+(
+    const std::string& path,
+    const std::vector<std::string>& pieces
+)
+{
+    // The arrays of writeVtp, by name, VTK type and components
+    static const char* const arrays[][3] =
+    {
+        {"type", "Int32", "1"},
+        {"id", "Int32", "1"},
+        {"U", "Float64", "3"},
+        {"p", "Float64", "1"},
+        {"rho", "Float64", "1"},
+        {"mass", "Float64", "1"}
+    };
+    writeAtomically(path, [&](std::ostream& os)
+    {
+        os  << "<?xml version=\"1.0\"?>\n"
+            << "<VTKFile type=\"PPolyData\" version=\"1.0\""
+            << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            << "  <PPolyData GhostLevel=\"0\">\n"
+            << "    <PPointData>\n";
+        for (const auto& a : arrays)
+        {
+            os  << "      <PDataArray type=\"" << a[1] << "\" Name=\"" << a[0]
+                << "\" NumberOfComponents=\"" << a[2] << "\"/>\n";
+        }
+        os  << "    </PPointData>\n"
+            << "    <PPoints>\n"
+            << "      <PDataArray type=\"Float64\" Name=\"Points\""
+            << " NumberOfComponents=\"3\"/>\n"
+            << "    </PPoints>\n";
+        for (const auto& piece : pieces)
+        {
+            os  << "    <Piece Source=\"" << piece << "\"/>\n";
+        }
+        os  << "  </PPolyData>\n</VTKFile>\n";
+    });
+}
+
+
 void Foam::sphVTKWriter::writePvd
 (
     const std::string& path,

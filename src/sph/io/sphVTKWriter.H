@@ -9,8 +9,9 @@ Namespace
 Description
     VTK output written with the VTK library: a .vtp PolyData file per time
     with all particles (fluid and boundary, told apart by `type`) and every
-    particle field, binary, appended and zlib compressed; and a .pvd time
-    series so that ParaView plays a run with one open.
+    particle field, binary, appended and zlib compressed; in parallel one
+    such piece per rank and a .pvtp that joins them; and a .pvd time series
+    so that ParaView plays a run with one open.
 
 SourceFiles
     sphVTKWriter.C
@@ -32,6 +33,14 @@ namespace sphVTKWriter
         const std::string& path,
         const double time,
         const std::vector<sphParticleArrays>& sets
+    );
+
+    //- Write the parallel PolyData file (.pvtp) of pieces written by
+    //  writeVtp (file names relative to the .pvtp)
+    void writePvtp
+    (
+        const std::string& path,
+        const std::vector<std::string>& pieces
     );
 
     //- Write a ParaView collection (.pvd) of the series

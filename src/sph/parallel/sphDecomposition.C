@@ -429,26 +429,6 @@ void Foam::sphDecomposition::exchangeFluid(sphParticles& fluid) const
 }
 
 
-Foam::sphParticles Foam::sphDecomposition::gatheredOnMaster
-(
-    const sphParticles& owned
-)
-{
-    labelListList sendIdx(Pstream::nProcs());
-    sphParticles result;
-    if (Pstream::master())
-    {
-        result = owned;
-    }
-    else
-    {
-        sendIdx[Pstream::masterNo()] = identity(owned.size());
-    }
-    exchange(sendIdx, owned, result, false);
-    return result;
-}
-
-
 Foam::sphParticles Foam::sphDecomposition::owned
 (
     const sphParticles& particles

@@ -131,11 +131,6 @@ public:
 
         //- This rank's particles only (copies)
         static sphParticles owned(const sphParticles& particles);
-
-        //- Every rank's particles (given without halos) on the master,
-        //  in rank order; empty on the other ranks. Their state only:
-        //  the derived arrays are to be recomputed.
-        static sphParticles gatheredOnMaster(const sphParticles& owned);
 };
 
 

@@ -11,6 +11,7 @@
 #include "uniformDimensionedFields.H"
 #include "volFields.H"
 #include "IFstream.H"
+#include "cloud.H"
 #include "cpuTime.H"
 
 #ifdef _OPENMP
@@ -504,6 +505,7 @@ void Foam::sphSolver::restart
     writeOrigin_ = state.get<scalar>("writeOrigin");
     nFluidInitial_ = state.get<label>("nFluidInitial");
     nLost_ = state.get<label>("nLost");
+    checkCloud(fluid, state);
 
     // The exact time (the folder name is rounded)
     runTime_.setTime(state.get<scalar>("time"), state.get<label>("timeIndex"));
@@ -517,6 +519,63 @@ void Foam::sphSolver::restart
     Info<< "Restart from " << cloudName_ << " at time " << runTime_.timeName()
         << ", step " << step_ << ": " << fluid.size() << " fluid particles"
         << nl << endl;
+}
+
+
+void Foam::sphSolver::checkCloud
+(
+    const sphParticles& fluid,
+    const dictionary& state
+) const
+{
+    // Every particle seeded and not lost, once: a processor folder
+    // without its cloud, or a cloud of another time or run, is refused
+    // (on every rank, so that none waits for the others)
+    const label nRead = returnReduce(fluid.size(), sumOp<label>());
+    const label nExpected = nFluidInitial_ - nLost_;
+    const fileName cloudPath
+    (
+        runTime_.timeName()/cloud::prefix/cloudName_
+    );
+    if (nRead != nExpected)
+    {
+        FatalIOErrorInFunction(state)
+            << "The cloud " << cloudPath << " holds " << nRead
+            << " fluid particles" << (Pstream::parRun() ? " (all ranks)" : "")
+            << "; the run's state expects " << nExpected << " ("
+            << nFluidInitial_ << " seeded, " << nLost_ << " lost). The"
+            << " cloud does not belong to this time: a processor folder"
+            << " without its cloud, or files of another run"
+            << exit(FatalIOError);
+    }
+
+    // Within the mesh, give or take the wall layers (particles just
+    // outside a wall are kept until they are lost)
+    boundBox bounds(mesh_.bounds());
+    bounds.min() -= vector::one*nLayers_*params_.dx;
+    bounds.max() += vector::one*nLayers_*params_.dx;
+    label outside = 0;
+    point example(Zero);
+    forAll(fluid.r, i)
+    {
+        if (!bounds.contains(fluid.r[i]))
+        {
+            if (!outside++)
+            {
+                example = fluid.r[i];
+            }
+        }
+    }
+    const label nOutside = returnReduce(outside, sumOp<label>());
+    if (nOutside)
+    {
+        reduce(example, maxMagSqrOp<point>());
+        FatalErrorInFunction
+            << "The cloud " << cloudPath << " does not match the mesh: "
+            << nOutside << " fluid particles lie outside its bounds "
+            << bounds << " (e.g. at " << example << "). Was the mesh"
+            << " changed since the cloud was written?" << exit(FatalError);
+    }
 }
 
 
@@ -705,32 +764,7 @@ void Foam::sphSolver::write()
     state.add("nBoundary", nParticles(s.boundary));
     sphStateIO::writeState(mesh_, state);
     const double foamSeconds = timer.elapsedTime();
-    string others;
-    if (Pstream::parRun() && formats_.active())
-    {
-        // One file per time as in serial, in its order (gathered on the
-        // master, sorted by cell and id)
-        sphParticles F = sphDecomposition::gatheredOnMaster(*fluid);
-        sphParticles B =
-            sphDecomposition::gatheredOnMaster
-            (
-                sphDecomposition::owned(s.boundary)
-            );
-        for (sphParticles* P : {&F, &B})
-        {
-            cellLinkedList(seeding_->latticeBox(), s.kernel->support())
-                .build(*P);
-            forAll(P->rho, i)
-            {
-                P->p[i] = s.eos.p(P->rho[i]);
-            }
-        }
-        others = formats_.write(F, B);
-    }
-    else
-    {
-        others = formats_.write(s.fluid, s.boundary);
-    }
+    const string others = writeFormats(formats_, *fluid);
 
     Info<< "Writing " << cloudName_ << " at time " << runTime_.timeName()
         << ": " << nParticles(*fluid) << " particles (foam " << foamSeconds
@@ -925,5 +959,30 @@ void Foam::sphSolver::reload()
 
 void Foam::sphSolver::writeParticles(sphOutputFormats& formats) const
 {
-    formats.write(system_->fluid, system_->boundary);
+    const sphParticles& fluid = system_->fluid;
+    writeFormats
+    (
+        formats,
+        Pstream::parRun() ? sphDecomposition::owned(fluid) : fluid
+    );
+}
+
+
+Foam::string Foam::sphSolver::writeFormats
+(
+    sphOutputFormats& formats,
+    const sphParticles& fluid
+) const
+{
+    const sphSystem& s = system_();
+    if (!Pstream::parRun())
+    {
+        return
+            formats.writeVtk(fluid, s.boundary)
+          + formats.writeHdf5(fluid, s.boundary);
+    }
+
+    // Each rank its own particles (the halos are others')
+    const sphParticles boundary(sphDecomposition::owned(s.boundary));
+    return formats.writeVtk(fluid, boundary) + formats.writeHdf5(fluid, boundary);
 }

@@ -92,6 +92,14 @@ class sphSolver
 
         void restart(sphParticles& fluid, sphParticles& boundary, scalar& c0);
 
+        //- Stop if the cloud read at a restart does not belong to the
+        //  run's state or does not lie in the mesh
+        void checkCloud
+        (
+            const sphParticles& fluid,
+            const dictionary& state
+        ) const;
+
         //- Time step for this step (CFL, limits, landing on writes)
         scalar chooseDeltaT(scalar& target) const;
 
@@ -102,6 +110,13 @@ class sphSolver
         label haloLayers(const sphParticles& boundary) const;
 
         void write();
+        //- Write the chosen formats beside the cloud, given this rank's
+        //  fluid particles; returns their wall times, for the log
+        string writeFormats
+        (
+            sphOutputFormats& formats,
+            const sphParticles& fluid
+        ) const;
 
         void log(const clockTime& clock) const;
 
