@@ -23,7 +23,7 @@ Description
 #include "fvCFD.H"
 #include "sphSolver.H"
 #include "sphTime.H"
-#include "unevenTimes.H"
+#include "processorFolders.H"
 
 int main(int argc, char *argv[])
 {
@@ -40,6 +40,7 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+    checkProcessorFolders(args);
     setAsideUnevenTimes(args);
     Info<< "Create time\n" << endl;
     sphTime runTime(Time::controlDictName, args);

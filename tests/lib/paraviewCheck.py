@@ -17,6 +17,7 @@ from vtkmodules.numpy_interface import dataset_adapter as dsa
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 import foamfields as ff
+from paraviewTools import leaves, report
 
 case, time = sys.argv[1], sys.argv[2]
 t = float(time)
@@ -24,20 +25,6 @@ cloud = ff.cloud(case, time)
 n = len(cloud["position"])
 p_cloud = np.array(cloud["p"])
 U_cloud = np.array(cloud["U"])
-
-
-def report(name, ok, why):
-    print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
-
-
-def leaves(block):
-    if block.IsA("vtkMultiBlockDataSet"):
-        for i in range(block.GetNumberOfBlocks()):
-            b = block.GetBlock(i)
-            if b is not None:
-                yield from leaves(b)
-    else:
-        yield block
 
 
 # (1) The case, with ParaView's OpenFOAM reader

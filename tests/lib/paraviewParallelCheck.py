@@ -17,6 +17,7 @@ from paraview.simple import OpenDataFile, OpenFOAMReader, Xdmf3ReaderS
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 
 import foamfields as ff
+from paraviewTools import leaves, report
 
 case, time = sys.argv[1], sys.argv[2]
 t = float(time)
@@ -30,20 +31,6 @@ for d in procs:
         ps += list(ff.cloud(part, time)["p"])
 order = np.argsort(ids)
 ids, ps = np.array(ids)[order], np.array(ps)[order]
-
-
-def report(name, ok, why):
-    print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
-
-
-def leaves(block):
-    if block.IsA("vtkMultiBlockDataSet"):
-        for i in range(block.GetNumberOfBlocks()):
-            b = block.GetBlock(i)
-            if b is not None:
-                yield from leaves(b)
-    else:
-        yield block
 
 
 foam = os.path.join(case, "case.foam")

@@ -218,14 +218,7 @@ void Foam::sphStateIO::writeBoundary
     const label me = Pstream::myProcNo();
     List<labelList> ids(Pstream::nProcs());
     List<scalarField> rhos(Pstream::nProcs()), rhoPrevs(Pstream::nProcs());
-    DynamicList<label> mine(boundary.size());
-    forAll(boundary.halo, i)
-    {
-        if (!boundary.halo[i])
-        {
-            mine.append(i);
-        }
-    }
+    const labelList mine(boundary.ownIndices());
     ids[me] = labelList(UIndirectList<label>(boundary.id, mine));
     rhos[me] = scalarField(UIndirectList<scalar>(boundary.rho, mine));
     rhoPrevs[me] = scalarField(UIndirectList<scalar>(boundary.rhoPrev, mine));

@@ -434,14 +434,7 @@ Foam::sphParticles Foam::sphDecomposition::owned
     const sphParticles& particles
 )
 {
-    DynamicList<label> mine(particles.size());
-    forAll(particles.halo, i)
-    {
-        if (!particles.halo[i])
-        {
-            mine.append(i);
-        }
-    }
+    const labelList mine(particles.ownIndices());
     sphParticles result(particles);
     result.reorder(mine);
     // reorder leaves the derived arrays to be recomputed: carry them

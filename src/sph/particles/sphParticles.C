@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphParticles.H"
+#include "DynamicList.H"
 
 namespace
 {
@@ -42,6 +43,20 @@ void Foam::sphParticles::setSize(const label n)
     pOverRho2.setSize(n);
     c.setSize(n);
     cell.setSize(n);
+}
+
+
+Foam::labelList Foam::sphParticles::ownIndices() const
+{
+    DynamicList<label> own(size());
+    forAll(halo, i)
+    {
+        if (!halo[i])
+        {
+            own.append(i);
+        }
+    }
+    return std::move(own);
 }
 
 

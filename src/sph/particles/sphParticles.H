@@ -75,6 +75,9 @@ public:
         //  Lists left empty (wallPoint of the fluid) stay empty.
         void reorder(const labelUList& newToOld);
 
+        //- Indices of this rank's particles (not halos), in order
+        labelList ownIndices() const;
+
         //- Bytes held per particle by the arrays above
         static constexpr label bytesPerParticle()
         {

@@ -24,12 +24,7 @@ namespace
 //- Particles of this rank's share, summed over ranks
 Foam::label nParticles(const Foam::sphParticles& s)
 {
-    Foam::label n = 0;
-    for (const char halo : s.halo)
-    {
-        n += !halo;
-    }
-    return Foam::returnReduce(n, Foam::sumOp<Foam::label>());
+    return Foam::returnReduce(s.ownIndices().size(), Foam::sumOp<Foam::label>());
 }
 
 //- Peak resident memory of this process in bytes (0 if unknown)

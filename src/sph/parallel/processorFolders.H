@@ -3,11 +3,19 @@
   Copyright (C) 2026 the sphFoam developers
   SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 -------------------------------------------------------------------------------
-Function
+Functions
+    Foam::checkProcessorFolders
     Foam::setAsideUnevenTimes
 
 Description
-    Before a parallel run starts from its latest time: a time folder that
+    The processor folders of a parallel run, before its Time is made.
+
+    checkProcessorFolders: every rank has its folder; a missing one stops
+    every rank with an error on the master that names it (OpenFOAM checks
+    only for fewer ranks than the decomposition).
+
+    setAsideUnevenTimes: before a run starts from its latest time, a time
+    folder that
     some processor folders have and others lack was being written when the
     run was killed (each rank makes its own). OpenFOAM would stop with
     "Start time is not the same for all processors"; instead each rank
@@ -17,17 +25,20 @@ Description
     in turn if a rank has not finished writing it).
 
 SourceFiles
-    unevenTimes.C
+    processorFolders.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef unevenTimes_H
-#define unevenTimes_H
+#ifndef processorFolders_H
+#define processorFolders_H
 
 #include "argList.H"
 
 namespace Foam
 {
+
+//- Stop unless every rank has its processor folder (parallel)
+void checkProcessorFolders(const argList& args);
 
 //- Set aside the times not every rank has (parallel, startFrom latestTime)
 void setAsideUnevenTimes(const argList& args);

@@ -4,7 +4,7 @@
   SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 \*---------------------------------------------------------------------------*/
 
-#include "unevenTimes.H"
+#include "processorFolders.H"
 #include "Time.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -25,6 +25,37 @@ bool hasTime(const Foam::instantList& times, const Foam::word& name)
     return false;
 }
 
+}
+
+
+void Foam::checkProcessorFolders(const argList& args)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    List<bool> present(Pstream::nProcs(), false);
+    present[Pstream::myProcNo()] = isDir(args.path());
+    Pstream::gatherList(present);
+    Pstream::scatterList(present);
+    string missing;
+    forAll(present, proci)
+    {
+        if (!present[proci])
+        {
+            missing += (missing.empty() ? "" : " ");
+            missing += "processor" + Foam::name(proci);
+        }
+    }
+    if (!missing.empty())
+    {
+        FatalErrorInFunction
+            << "The case " << args.rootPath()/args.globalCaseName()
+            << " has no folder " << missing.c_str() << ": a run on "
+            << Pstream::nProcs() << " ranks needs processor0 to processor"
+            << Pstream::nProcs() - 1 << " (decomposePar makes them)"
+            << exit(FatalError);
+    }
 }
 
 
