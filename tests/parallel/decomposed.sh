@@ -19,7 +19,7 @@
 # clear error: a decomposition that does not match -np (OpenFOAM's), a
 # processor folder without its cloud, a cloud outside its mesh.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 33
+plan 34
 
 endTime=0.1
 halfTime=0.05
@@ -122,9 +122,9 @@ do
     runParallel "$three" 3
     same "$entries: 3 ranks equal serial" "$one" "$three" $endTime
 done <<EOF2
-densityDiffusion fourtakas; densityFilter none;
+densityDiffusion fourtakas; densityFilter none; wallViscosityFactor 0;
 boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls;
-kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc;
+kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc; wallViscosityFactor 0.5;
 EOF2
 
 # reconstructPar gives the serial layout, with the serial run's particles
@@ -213,22 +213,6 @@ continueTo "$signalled" 2
 same "continued after the signal equals the serial run" \
     "$serial" "$signalled" $endTime
 
-# -np that does not match the decomposition: OpenFOAM's error, every rank
-# exits (no hang)
-mismatch="$(makeCase mismatch $halfTime)" || exit 1
-decompose "$mismatch" simple 2
-if runParallel "$mismatch" 3
-then
-    fail "-np 3 on 2 processor folders fails" "sphFoam succeeded"
-elif grep -q "number of processor directories = 2 is not equal to the number of processors = 3" \
-    "$mismatch/log.sphFoam"
-then
-    pass "-np 3 on 2 processor folders fails with OpenFOAM's error"
-else
-    fail "-np 3 on 2 processor folders fails with OpenFOAM's error" \
-        "$(grep -m1 -A2 'FATAL' "$mismatch/log.sphFoam")"
-fi
-
 # expectParallelFailure NAME CASE N PATTERN: sphFoam on N ranks fails (not
 # by the time limit: every rank exits) and the log holds the pattern
 expectParallelFailure()
@@ -249,6 +233,18 @@ expectParallelFailure()
         fail "$1" "$(grep -m1 -A4 'FATAL' "$2/log.sphFoam" | tr '\n' ' ')"
     fi
 }
+
+# -np that does not match the decomposition: OpenFOAM's error, every rank
+# exits (no hang)
+mismatch="$(makeCase mismatch $halfTime)" || exit 1
+decompose "$mismatch" simple 2
+expectParallelFailure "-np 3 on 2 processor folders fails with OpenFOAM's error" \
+    "$mismatch" 3 \
+    "number of processor directories = 2 is not equal to the number of processors = 3"
+# A processor folder missing: an error that names it
+rm -r "$mismatch/processor1"
+expectParallelFailure "a missing processor folder is refused, named" \
+    "$mismatch" 2 "has no folder processor1:"
 
 # A processor folder whose time has lost its cloud: refused (the count of
 # particles over the ranks is not the state's), on every rank; so is a

@@ -559,7 +559,8 @@ TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[thread
                 "dx 0.01; kernel " + kernel + "; momentum " + momentum
               + "; viscosity " + viscosity + "; densityDiffusion " + diffusion
               + "; xsphEpsilon " + xsph + "; kernelGradientCorrection " + kgc
-              + "; boundary " + boundary + ";"
+              + "; boundary " + boundary + "; wallViscosityFactor "
+              + (combinations % 2 ? "0.5" : "1") + ";"
         );
         const dictionary dict(sphTest::settings(entries));
         const sphParameters params(dict, &transport);

@@ -325,6 +325,64 @@ TEST_CASE("artificial viscosity: zero for separating pairs, Monaghan's value for
 }
 
 
+TEST_CASE("wallViscosityFactor scales the viscosity between fluid and wall particles only", "[viscosity]")
+{
+    // A fluid particle moving towards a wall particle at rest (and away
+    // from a second fluid particle), all at rho0: the momentum rate is the
+    // viscous term of the wall pair alone
+    const scalar rho0 = 1000, m = 0.1, c0 = 20;
+    const vector closing(0.3, -0.4, 0);
+    const std::vector<particle> fluid
+    {
+        {point(0, 0.004, 0), closing, rho0, m},
+        {point(-0.006, 0.006, 0), -closing, rho0, m}
+    };
+    const std::vector<particle> wall{{point(0.003, 0, 0), Zero, rho0, m}};
+    vector a[3];
+    vector aFluidPair[3];
+    const scalar factors[3] = {1, 0.25, 0};
+    for (label k = 0; k < 3; ++k)
+    {
+        smallSystem s
+        (
+            "alpha 0.1; xsphEpsilon 0; wallViscosityFactor "
+          + std::string(Foam::name(factors[k])) + ";",
+            fluid, wall, Zero, c0
+        );
+        sphRates rates;
+        s().computeRates(rates);
+        a[k] = rates.dudt[byId(s().fluid, 0)];
+        aFluidPair[k] = rates.dudt[byId(s().fluid, 1)];
+    }
+    // The wall decelerates the particle; a quarter of it with 0.25; none
+    // with 0; the separating fluid pair has no viscous term at all
+    CHECK((a[0] & closing) < 0);
+    for (label d = 0; d < 2; ++d)
+    {
+        CHECK(a[1][d] == Approx(0.25*a[0][d]).epsilon(1e-5));
+        CHECK(a[2][d] == 0);
+        CHECK(aFluidPair[1][d] == aFluidPair[0][d]);
+    }
+
+    // Outside 0 to 10: refused, naming the entry
+    FatalIOError.throwExceptions();
+    try
+    {
+        smallSystem("wallViscosityFactor -1;", fluid, wall, Zero, c0);
+        FAIL("no error for wallViscosityFactor -1");
+    }
+    catch (const Foam::error& err)
+    {
+        CHECK
+        (
+            std::string(err.message()).find("wallViscosityFactor")
+         != std::string::npos
+        );
+    }
+    FatalIOError.dontThrowExceptions();
+}
+
+
 TEST_CASE("boundary density rate next to a moving fluid particle", "[boundary]")
 {
     // A row of 7 wall particles at y = 0, one fluid particle above moving

@@ -265,6 +265,8 @@ void fluidRates
     const label nF = F.size();
     const sphPairArrays& PF = rates.fluidArrays;
     const sphPairArrays& PB = rates.boundaryArrays;
+    Viscosity wallVisc(visc);
+    wallVisc.scale(s.models.viscosity.wallFactor);
 
     const scalar* __restrict__ invBp = diffusion ? s.invBp.cdata() : nullptr;
     const tensor* __restrict__ Linv = Corrected ? s.Linv.cdata() : nullptr;
@@ -343,7 +345,7 @@ void fluidRates
             {
                 addBlock<Kernel, Pressure, Xsph, Corrected, false>
                 (
-                    K, visc, diff, I, PB, j0, jEnd, supp2T, tiny2T, S
+                    K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T, S
                 );
             }
         );

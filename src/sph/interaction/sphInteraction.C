@@ -204,7 +204,7 @@ void Foam::sphInteraction::boundaryForces
             const sphPair::artificialViscosity visc
             {
                 s.models.viscosity.type == viscosityModel::model::artificial
-              ? s.models.viscosity.alpha : 0,
+              ? s.models.viscosity.alpha*s.models.viscosity.wallFactor : 0,
                 h,
                 0.01*h*h
             };

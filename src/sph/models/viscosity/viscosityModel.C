@@ -30,6 +30,7 @@ Foam::viscosityModel::viscosityModel
 :
     type(settings.getEnum(names, "viscosity", model::artificial)),
     alpha(settings.getScalar("alpha", 0.05, 0, 1)),
+    wallFactor(settings.getScalar("wallViscosityFactor", 1, 0, 10)),
     nu(0),
     sps(settings.getEnum(offOn, "sps", switchState::off) == switchState::on)
 {

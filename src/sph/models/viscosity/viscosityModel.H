@@ -15,7 +15,10 @@ Description
                     water in constant/transportProperties (interFoam's);
                     `sps on` adds the sub-particle-scale stress of
                     Dalrymple & Rogers (2006), section 6b
-    and the pair policies the particle loop is instantiated with. Each
+    Between fluid and wall particles either is multiplied by
+    `wallViscosityFactor` (default 1; 0 leaves the wall free of viscous
+    drag, as DualSPHysics' ViscoBoundFactor 0). And the pair policies the
+    particle loop is instantiated with. Each
     policy gives a scalar added to the pressure term (multiplying grad W)
     and a vector added to the acceleration; maxMu collects the term of
     Monaghan & Kos' viscous time-step condition.
@@ -50,6 +53,10 @@ public:
     //- Artificial viscosity coefficient
     scalar alpha;
 
+    //- Factor on the viscosity between fluid and wall particles (as
+    //  DualSPHysics' ViscoBoundFactor; 1: the fluid's)
+    scalar wallFactor;
+
     //- Kinematic viscosity of the water [m^2/s] (laminar; 0 otherwise)
     scalar nu;
 
@@ -60,7 +67,8 @@ public:
     static constexpr scalar spsSmagorinsky = 0.12;
     static constexpr scalar spsBlin = 0.0066;
 
-    //- Read `viscosity`, `alpha` and `sps`; laminar reads nu from transport
+    //- Read `viscosity`, `alpha`, `wallViscosityFactor` and `sps`; laminar
+    //  reads nu from transport
     //  (constant/transportProperties; may be null for artificial)
     viscosityModel
     (
@@ -94,6 +102,12 @@ struct artificialViscosity
         // loop is vectorised)
         const T muApproach = T(h)*(vr < T(0) ? vr : T(0))/(r2 + T(eta2));
         return T(-alpha)*(ci + cj)*muApproach/(rhoi + rhoj);
+    }
+
+    //- Scale the coefficient (the pairs with wall particles)
+    void scale(const scalar f)
+    {
+        alpha *= f;
     }
 
     //- Factor of v_ij in the acceleration (none for this model)
@@ -135,6 +149,12 @@ struct laminarViscosity
     ) const
     {
         return mj*T(fourNu)*dDotGradW/((rhoi + rhoj)*(r2 + T(eta2)));
+    }
+
+    //- Scale the coefficient (the pairs with wall particles)
+    void scale(const scalar f)
+    {
+        fourNu *= f;
     }
 };
 
