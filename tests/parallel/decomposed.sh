@@ -8,7 +8,8 @@
 # 3 ranks, the simple, hierarchical and scotch methods, with 1 and 2
 # OpenMP threads per rank, and with each option set beside the defaults;
 # so are the function objects' files and the VTK and HDF5 files; through
-# reconstructPar too. Restarts: a parallel run from its processor folders,
+# reconstructPar too. Restarts: a parallel run from its processor folders
+# (with the defaults and with each option set),
 # a serial time decomposed and continued in parallel, a parallel time
 # reconstructed and continued in serial, each equal to the uninterrupted
 # serial run; so is a run stopped by OpenFOAM's stopAtWriteNowSignal and
@@ -19,7 +20,7 @@
 # clear error: a decomposition that does not match -np (OpenFOAM's), a
 # processor folder without its cloud, a cloud outside its mesh.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 34
+plan 37
 
 endTime=0.1
 halfTime=0.05
@@ -106,14 +107,16 @@ hierarchical3 hierarchical 3 1
 scotch2Threads2 scotch 2 2
 EOF2
 
-# The other models, each option set on 3 ranks against its serial run
+# The other models, each option set on 3 ranks against its serial run,
+# and on 2 ranks restarted half-way
 i=0
 while read -r entries
 do
     i=$((i + 1))
     one="$(makeCase "options${i}Serial" $endTime)" || exit 1
     three="$(makeCase "options${i}Parallel" $endTime)" || exit 1
-    for c in "$one" "$three"
+    halfway="$(makeCase "options${i}ParallelRestart" $halfTime)" || exit 1
+    for c in "$one" "$three" "$halfway"
     do
         echo "$entries" >> "$c/constant/sphProperties"
     done
@@ -121,6 +124,10 @@ do
     decompose "$three" hierarchical 3
     runParallel "$three" 3
     same "$entries: 3 ranks equal serial" "$one" "$three" $endTime
+    decompose "$halfway" simple 2
+    runParallel "$halfway" 2
+    continueTo "$halfway" 2
+    same "$entries: 2 ranks restarted equal serial" "$one" "$halfway" $endTime
 done <<EOF2
 densityDiffusion fourtakas; densityFilter none; wallViscosityFactor 0;
 boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls;
@@ -134,7 +141,8 @@ same "reconstructPar: the cloud equals the serial run's" \
     "$serial" "$testRunDir/hierarchical3" $endTime
 
 # VTK: a piece per rank and a .pvtp joining them, holding the serial
-# run's particles; HDF5: one file, as in serial
+# run's particles; HDF5: one file, as in serial. Split along x, rank 1
+# has no fluid particles at the first writes (an empty share to write)
 formatsSerial="$(makeCase formatsSerial $endTime)" || exit 1
 formatsParallel="$(makeCase formatsParallel $endTime)" || exit 1
 for c in "$formatsSerial" "$formatsParallel"
@@ -142,7 +150,7 @@ do
     echo "writeFormats (foam vtk hdf5);" >> "$c/constant/sphProperties"
 done
 runSolver "$formatsSerial"
-decompose "$formatsParallel" scotch 2
+decompose "$formatsParallel" simple 2
 runParallel "$formatsParallel" 2
 runChecker "VTK and HDF5 files on 2 ranks" "$testLib/checkSameFormats.py" \
     "VTK and HDF5 files on 2 ranks equal the serial run's" \

@@ -203,7 +203,7 @@ Foam::string Foam::sphOutputFormats::writeHdf5
     };
     try
     {
-        sphH5PartWriter::stepLayout layout;
+        sphH5PartWriter::stepLayout layout{0, false, false, {}, {}};
         if (Pstream::master())
         {
             layout = sphH5PartWriter::serialLayout(path, sets);
