@@ -7,7 +7,7 @@
 # writing its state; a restart after a change of dx or of the mesh stops
 # with the error that says so.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 27
+plan 28
 
 base="$(prepareCase "$tutorials/hydrostaticTank" badInputBase)" || exit 1
 props=constant/sphProperties
@@ -140,4 +140,22 @@ then
 else
     fail "unstable run keeps the times written before it" \
         "latest time '$last', failure at '$failTime'"
+fi
+
+# Cells holding water larger than the kernel support (10 cm cells, 2h =
+# 2.8 cm): the run goes on, with a warning naming the field and the mesh's
+# dictionary
+c="$(variant coarseMesh)"
+sed -i 's/(50 40 1)/(5 4 1)/' "$c/system/blockMeshDict"
+rm -rf "$c/0" && cp -r "$c/0.orig" "$c/0"
+blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
+setFields -case "$c" > "$c/log.setFields" 2>&1
+if runSolver "$c" -maxSteps 5 \
+    && grep -q "cells holding water (alpha.water > 0.5 in .*) are larger than the kernel support" "$c/log.sphFoam" \
+    && grep -q "system/blockMeshDict" "$c/log.sphFoam"
+then
+    pass "cells in the water larger than the kernel support: a warning"
+else
+    fail "cells in the water larger than the kernel support: a warning" \
+        "$(grep -m1 -A4 'Warning\|FATAL' "$c/log.sphFoam" | tr '\n' ' ')"
 fi

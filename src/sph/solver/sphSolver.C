@@ -304,6 +304,52 @@ void Foam::sphSolver::passOverIncompleteTime()
 }
 
 
+void Foam::sphSolver::warnCoarseWaterCells(const volScalarField& alpha) const
+{
+    // The water is seeded where its cells hold alpha > 0.5: cells larger
+    // than the kernel support draw its shape coarser than the particles
+    // resolve (and sphToMesh samples at that size); it runs, so a warning
+    const scalar support = 2*params_.h(mesh_.nSolutionD());
+    const Vector<label>& solD = mesh_.solutionD();
+    label nCoarse = 0;
+    scalar largest = 0;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] <= 0.5)
+        {
+            continue;
+        }
+        const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
+        scalar size = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (solD[d] != -1)
+            {
+                size = max(size, bb.span()[d]);
+            }
+        }
+        if (size > support)
+        {
+            ++nCoarse;
+            largest = max(largest, size);
+        }
+    }
+    reduce(nCoarse, sumOp<label>());
+    reduce(largest, maxOp<scalar>());
+    if (nCoarse)
+    {
+        WarningInFunction
+            << nCoarse << " cells holding water (" << alpha.name()
+            << " > 0.5 in " << alpha.objectPath() << ") are larger than the"
+            << " kernel support 2h = " << support << " m (up to " << largest
+            << " m): the water's initial shape follows those cells, coarser"
+            << " than dx = " << params_.dx << " resolves, and sphToMesh"
+            << " samples at their size. Refine the mesh in the water"
+            << " (system/blockMeshDict) for the shape to follow dx." << endl;
+    }
+}
+
+
 void Foam::sphSolver::seed
 (
     sphParticles& fluid,
@@ -353,6 +399,8 @@ void Foam::sphSolver::seed
             << "    Run setFields (system/setFieldsDict) to put the water in"
             << exit(FatalError);
     }
+
+    warnCoarseWaterCells(alpha);
 
     seeding_.reset
     (

@@ -26,6 +26,7 @@ SourceFiles
 #define sphSolver_H
 
 #include "fvMesh.H"
+#include "volFieldsFwd.H"
 #include "IOdictionary.H"
 #include "meshSearch.H"
 #include "sphParameters.H"
@@ -91,6 +92,9 @@ class sphSolver
         void seed(sphParticles& fluid, sphParticles& boundary, scalar& c0);
 
         void restart(sphParticles& fluid, sphParticles& boundary, scalar& c0);
+
+        //- Warn if cells holding water are larger than the kernel support
+        void warnCoarseWaterCells(const volScalarField& alpha) const;
 
         //- Stop if the cloud read at a restart does not belong to the
         //  run's state or does not lie in the mesh
