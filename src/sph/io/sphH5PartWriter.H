@@ -11,9 +11,9 @@ Description
     per run, a group Step#<n> per written time with the attribute TimeValue
     and datasets x, y, z, Ux, Uy, Uz, p, rho, mass, id and type (0 fluid,
     1 boundary), chunked and deflate-compressed; in parallel every rank
-    writes its particles into the one file (parallel HDF5, MPI-IO). Each write opens the file,
-    appends its step and closes it, so a run that is killed leaves every
-    step written before it readable. An XDMF file beside it (rewritten, then
+    writes its particles into the one file (parallel HDF5, MPI-IO). Each
+    write opens the file, appends its step and closes it, so a run that is
+    killed leaves every step written before it readable. An XDMF file beside it (rewritten, then
     renamed into place, at each write) lets ParaView and VisIt open the
     series without plugins.
 

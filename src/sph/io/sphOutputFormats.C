@@ -10,6 +10,7 @@
 #include "OSspecific.H"
 #include "StringStream.H"
 #include "clockTime.H"
+#include "globalIndex.H"
 
 const Foam::wordList Foam::sphOutputFormats::names({"foam", "vtk", "hdf5"});
 
@@ -219,22 +220,13 @@ Foam::string Foam::sphOutputFormats::writeHdf5
             layout.number = number;
             layout.create = create;
             layout.parallel = true;
-            layout.offset.assign(sets.size(), 0);
-            layout.total.assign(sets.size(), 0);
-            for (std::size_t k = 0; k < sets.size(); ++k)
+            layout.offset.clear();
+            layout.total.clear();
+            for (const sphParticleArrays& set : sets)
             {
-                labelList counts(Pstream::nProcs(), 0);
-                counts[Pstream::myProcNo()] = sets[k].n;
-                Pstream::gatherList(counts);
-                Pstream::scatterList(counts);
-                forAll(counts, proci)
-                {
-                    if (proci < Pstream::myProcNo())
-                    {
-                        layout.offset[k] += counts[proci];
-                    }
-                    layout.total[k] += counts[proci];
-                }
+                const globalIndex ranks(label(set.n));
+                layout.offset.push_back(ranks.localStart());
+                layout.total.push_back(ranks.size());
             }
         }
         const sphSeriesEntry step =

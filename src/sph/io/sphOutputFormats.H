@@ -65,12 +65,6 @@ private:
 
 public:
 
-    //- Whether VTK files are chosen
-    bool vtk() const { return vtk_; }
-
-    //- Whether HDF5 files are chosen
-    bool hdf5() const { return hdf5_; }
-
     //- Write the VTK files of the current time, given this rank's
     //  particles (every rank calls it); returns the wall time, for the log
     string writeVtk(const sphParticles& fluid, const sphParticles& boundary);
