@@ -80,7 +80,10 @@ void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
         s.kernel(),
         [&](const auto& K)
         {
-            #pragma omp parallel for schedule(static)
+            // Dynamic chunks: the ghost nodes in water, which have work,
+            // lie together in the particle order (each fit is one
+            // particle's, so the schedule does not change the result)
+            #pragma omp parallel for schedule(dynamic, 64)
             for (label i = 0; i < nB; ++i)
             {
                 const point ghost = 2*B.wallPoint[i] - B.r[i];

@@ -284,7 +284,10 @@ void fluidRates
     scalar dtForce = GREAT;
     scalar dtViscous = GREAT;
 
-    #pragma omp parallel for schedule(static) \
+    // Dynamic chunks: the cost per particle varies (walls, free surface)
+    // and so may the cores' speed; each particle's sums are its own, so
+    // the schedule does not change a bit
+    #pragma omp parallel for schedule(dynamic, 128) \
         reduction(min:dtForce) reduction(min:dtViscous)
     for (label i = 0; i < nF; ++i)
     {

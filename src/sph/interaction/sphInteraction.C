@@ -124,7 +124,10 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
     const vector* __restrict__ rB = s.boundary.r.cdata();
     const label nB = s.boundary.size();
 
-    #pragma omp parallel for schedule(static)
+    // Dynamic chunks: only the wet boundary particles have work, and they
+    // lie together in the particle order (each sum is one particle's, so
+    // the schedule does not change the result)
+    #pragma omp parallel for schedule(dynamic, 64)
     for (label i = 0; i < nB; ++i)
     {
         scalar drho = 0;

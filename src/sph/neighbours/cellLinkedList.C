@@ -6,6 +6,8 @@
 
 #include "cellLinkedList.H"
 
+#include <omp.h>
+
 Foam::cellLinkedList::cellLinkedList
 (
     const boundBox& box,
@@ -34,21 +36,63 @@ void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
     labelList& cell = particles.cell;
     cell.setSize(n);
 
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < n; ++i)
-    {
-        cell[i] = cellIndex(particles.r[i]);
-    }
-
-    // Counting sort: cellStart holds the cell offsets
+    // Counting sort in parallel: each thread counts and then places the
+    // particles of its own static chunk, the chunks' offsets in a cell
+    // taken in thread order, so the result is the serial stable sort's
+    // for any number of threads
+    const label nThreads = omp_get_max_threads();
+    List<labelList> count(nThreads);
+    labelList newToOld(sort ? n : 0);
     cellStart_ = 0;
-    for (label i = 0; i < n; ++i)
+
+    #pragma omp parallel num_threads(nThreads)
     {
-        ++cellStart_[cell[i] + 1];
-    }
-    for (label c = 0; c < nCells_; ++c)
-    {
-        cellStart_[c + 1] += cellStart_[c];
+        const label t = omp_get_thread_num();
+        const label nt = omp_get_num_threads();
+        const label begin = (n*t)/nt, end = (n*(t + 1))/nt;
+        labelList& mine = count[t];
+        mine.setSize(nCells_, 0);
+        for (label i = begin; i < end; ++i)
+        {
+            cell[i] = cellIndex(particles.r[i]);
+            ++mine[cell[i]];
+        }
+
+        #pragma omp barrier
+        // Cell sizes, then each chunk's first place in each cell
+        #pragma omp for schedule(static)
+        for (label c = 0; c < nCells_; ++c)
+        {
+            label size = 0;
+            for (label u = 0; u < nt; ++u)
+            {
+                size += count[u][c];
+            }
+            cellStart_[c + 1] = size;
+        }
+        #pragma omp single
+        for (label c = 0; c < nCells_; ++c)
+        {
+            cellStart_[c + 1] += cellStart_[c];
+        }
+        if (sort)
+        {
+            #pragma omp for schedule(static)
+            for (label c = 0; c < nCells_; ++c)
+            {
+                label place = cellStart_[c];
+                for (label u = 0; u < nt; ++u)
+                {
+                    const label size = count[u][c];
+                    count[u][c] = place;
+                    place += size;
+                }
+            }
+            for (label i = begin; i < end; ++i)
+            {
+                newToOld[mine[cell[i]]++] = i;
+            }
+        }
     }
 
     if (!sort)
@@ -56,18 +100,13 @@ void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
         return;
     }
 
-    labelList next(SubList<label>(cellStart_, nCells_));
-    labelList newToOld(n);
-    for (label i = 0; i < n; ++i)
-    {
-        newToOld[next[cell[i]]++] = i;
-    }
-
     // Within a cell by id: the order, and so every sum over neighbours,
     // is a function of the positions and ids alone, not of the history
     // (the same on any number of ranks, which hold different histories).
     // Insertion sort: a cell holds a few particles, mostly in order.
     const labelList& id = particles.id;
+    label nMoved = 0;
+    #pragma omp parallel for schedule(static) reduction(+:nMoved)
     for (label c = 0; c < nCells_; ++c)
     {
         label* first = newToOld.begin() + cellStart_[c];
@@ -82,15 +121,13 @@ void Foam::cellLinkedList::build(sphParticles& particles, const bool sort)
             }
             *b = moved;
         }
+        for (label* a = first; a < last; ++a)
+        {
+            nMoved += (*a != a - newToOld.begin());
+        }
     }
 
-    bool sorted = true;
-    for (label i = 0; i < n && sorted; ++i)
-    {
-        sorted = (newToOld[i] == i);
-    }
-
-    if (!sorted)
+    if (nMoved)
     {
         const labelList oldCell(cell);
         particles.reorder(newToOld);

@@ -18,8 +18,10 @@ void reorderField(Foam::List<Type>& f, const Foam::labelUList& newToOld)
         return;
     }
     Foam::List<Type> old(std::move(f));
-    f.setSize(newToOld.size());
-    forAll(newToOld, i)
+    const Foam::label n = newToOld.size();
+    f.setSize(n);
+    #pragma omp parallel for schedule(static)
+    for (Foam::label i = 0; i < n; ++i)
     {
         f[i] = old[newToOld[i]];
     }
@@ -56,7 +58,7 @@ Foam::labelList Foam::sphParticles::ownIndices() const
             own.append(i);
         }
     }
-    return std::move(own);
+    return own;
 }
 
 
