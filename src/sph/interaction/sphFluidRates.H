@@ -79,7 +79,9 @@ struct laneSums
 //  and the SPS stress; boundary particles are at rest in the momentum
 //  equation and move with their u in continuity. Components are plain
 //  scalars: the compiler vectorises this loop only without OpenFOAM's
-//  vector objects in it.
+//  vector objects in it. Dims 2: a case whose empty direction is z (all
+//  particles in one plane, u_z = 0), and the z terms are left out, not
+//  multiplied by zero (which the compiler may not drop).
 template
 <
     class Kernel,
@@ -87,6 +89,7 @@ template
     bool Xsph,
     bool Corrected,
     bool FluidPair,
+    label Dims,
     class Viscosity,
     class Diffusion,
     label L
@@ -149,12 +152,15 @@ inline void addBlock
     T* __restrict__ diag = S.diag;
     T* __restrict__ maxMu = S.maxMu;
 
+    constexpr bool threeD = Dims == 3;
+
     #pragma omp simd
     for (label l = 0; l < L; ++l)
     {
         const label j = j0 + l;
-        const T dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-        const T r2 = dx*dx + dy*dy + dz*dz;
+        const T dx = xi - x[j], dy = yi - y[j];
+        const T dz = threeD ? zi - z[j] : T(0);
+        const T r2 = threeD ? dx*dx + dy*dy + dz*dz : dx*dx + dy*dy;
         const bool in = (j < jEnd) & (r2 < supp2) & (r2 > tiny2);
         const T mj = in ? mP[j] : T(0);
         const T rhoj = rhoP[j];
@@ -163,11 +169,13 @@ inline void addBlock
 
         // v_ij (u); a boundary particle is at rest in the momentum
         // equation and moves with its u in continuity (w)
-        const T wx = uix - ux[j], wy = uiy - uy[j], wz = uiz - uz[j];
+        const T wx = uix - ux[j], wy = uiy - uy[j];
+        const T wz = threeD ? uiz - uz[j] : T(0);
         const T uijx = FluidPair ? wx : uix;
         const T uijy = FluidPair ? wy : uiy;
         const T uijz = FluidPair ? wz : uiz;
-        const T vr = uijx*dx + uijy*dy + uijz*dz;
+        const T vr =
+            threeD ? uijx*dx + uijy*dy + uijz*dz : uijx*dx + uijy*dy;
 
         T mu = 0;
         const T term =
@@ -176,8 +184,15 @@ inline void addBlock
         maxMu[l] = (in & (mu > maxMu[l])) ? mu : maxMu[l];
 
         // grad_i W_ij: fac d, or L_i . (fac d) corrected
-        T gx = fac*dx, gy = fac*dy, gz = fac*dz;
-        if constexpr (Corrected)
+        T gx = fac*dx, gy = fac*dy, gz = threeD ? fac*dz : T(0);
+        if constexpr (Corrected && !threeD)
+        {
+            const T cx = Lxx*gx + Lxy*gy;
+            const T cy = Lyx*gx + Lyy*gy;
+            gx = cx;
+            gy = cy;
+        }
+        else if constexpr (Corrected)
         {
             const T cx = Lxx*gx + Lxy*gy + Lxz*gz;
             const T cy = Lyx*gx + Lyy*gy + Lyz*gz;
@@ -186,11 +201,11 @@ inline void addBlock
             gy = cy;
             gz = cz;
         }
-        const T dDotGradW = dx*gx + dy*gy + dz*gz;
+        const T dDotGradW = threeD ? dx*gx + dy*gy + dz*gz : dx*gx + dy*gy;
 
-        T dr = mj*(wx*gx + wy*gy + wz*gz);
+        T dr = threeD ? mj*(wx*gx + wy*gy + wz*gz) : mj*(wx*gx + wy*gy);
         const T mt = mj*term;
-        T accx = -mt*gx, accy = -mt*gy, accz = -mt*gz;
+        T accx = -mt*gx, accy = -mt*gy, accz = threeD ? -mt*gz : T(0);
         if constexpr (FluidPair && diffusion)
         {
             // d masked too: the padding's distance would overflow the
@@ -220,7 +235,10 @@ inline void addBlock
         }
         ax[l] += accx;
         ay[l] += accy;
-        az[l] += accz;
+        if constexpr (threeD)
+        {
+            az[l] += accz;
+        }
         drho[l] += dr;
 
         if constexpr (FluidPair && Xsph)
@@ -228,7 +246,10 @@ inline void addBlock
             const T wk = T(2)*mj/(rhoi + rhoj)*K.value(r);
             sx[l] -= wk*uijx;
             sy[l] -= wk*uijy;
-            sz[l] -= wk*uijz;
+            if constexpr (threeD)
+            {
+                sz[l] -= wk*uijz;
+            }
         }
     }
 }
@@ -241,7 +262,8 @@ template
     class Viscosity,
     class Diffusion,
     bool Xsph,
-    bool Corrected
+    bool Corrected,
+    label Dims
 >
 void fluidRates
 (
@@ -335,7 +357,7 @@ void fluidRates
             s.fluidCells, celli,
             [&](const label j0, const label jEnd)
             {
-                addBlock<Kernel, Pressure, Xsph, Corrected, true>
+                addBlock<Kernel, Pressure, Xsph, Corrected, true, Dims>
                 (
                     K, visc, diff, I, PF, j0, jEnd, supp2T, tiny2T, S
                 );
@@ -346,7 +368,7 @@ void fluidRates
             s.boundaryCells, celli,
             [&](const label j0, const label jEnd)
             {
-                addBlock<Kernel, Pressure, Xsph, Corrected, false>
+                addBlock<Kernel, Pressure, Xsph, Corrected, false, Dims>
                 (
                     K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T, S
                 );

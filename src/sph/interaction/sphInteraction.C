@@ -17,6 +17,27 @@ namespace sphInteraction
 
 // The chain that settles one model per link, ending in fluidRates
 
+template
+<
+    class Kernel, class Pressure, class Viscosity, class Diffusion,
+    bool Xsph, bool Corrected
+>
+void withDims
+(
+    const sphSystem& s, const Kernel& K, const Viscosity& visc,
+    const Diffusion& diff, sphRates& rates
+)
+{
+    // A 2D case with any other empty direction takes the 3D loop
+    if (s.nDims == 2 && s.emptyDir == 2)
+        fluidRates<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 2>
+            (s, K, visc, diff, rates);
+    else
+        fluidRates<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 3>
+            (s, K, visc, diff, rates);
+}
+
+
 template<class Kernel, class Pressure, class Viscosity, class Diffusion>
 void withSwitches
 (
@@ -27,16 +48,16 @@ void withSwitches
     const bool xsph = s.models.xsphEpsilon > 0;
     const bool kgc = s.models.kernelCorrection.active();
     if (xsph && kgc)
-        fluidRates<Kernel, Pressure, Viscosity, Diffusion, true, true>
+        withDims<Kernel, Pressure, Viscosity, Diffusion, true, true>
             (s, K, visc, diff, rates);
     else if (xsph)
-        fluidRates<Kernel, Pressure, Viscosity, Diffusion, true, false>
+        withDims<Kernel, Pressure, Viscosity, Diffusion, true, false>
             (s, K, visc, diff, rates);
     else if (kgc)
-        fluidRates<Kernel, Pressure, Viscosity, Diffusion, false, true>
+        withDims<Kernel, Pressure, Viscosity, Diffusion, false, true>
             (s, K, visc, diff, rates);
     else
-        fluidRates<Kernel, Pressure, Viscosity, Diffusion, false, false>
+        withDims<Kernel, Pressure, Viscosity, Diffusion, false, false>
             (s, K, visc, diff, rates);
 }
 
