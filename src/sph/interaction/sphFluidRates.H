@@ -70,6 +70,8 @@ struct laneSums
     T ax[L] = {}, ay[L] = {}, az[L] = {};
     T sx[L] = {}, sy[L] = {}, sz[L] = {};
     T drho[L] = {}, diag[L] = {}, maxMu[L] = {};
+    //- Particle shifting: grad C and div r (sums of V_j grad W_ij)
+    T cx[L] = {}, cy[L] = {}, cz[L] = {}, divr[L] = {};
 };
 
 
@@ -90,6 +92,7 @@ template
     bool Corrected,
     bool FluidPair,
     label Dims,
+    bool Shift,
     class Viscosity,
     class Diffusion,
     label L
@@ -185,6 +188,19 @@ inline void addBlock
 
         // grad_i W_ij: fac d, or L_i . (fac d) corrected
         T gx = fac*dx, gy = fac*dy, gz = threeD ? fac*dz : T(0);
+        if constexpr (Shift)
+        {
+            // Concentration gradient and divergence of r, uncorrected,
+            // over fluid and boundary neighbours (docs/method.md 8a)
+            const T vj = mj/rhoj;
+            S.cx[l] += vj*gx;
+            S.cy[l] += vj*gy;
+            if constexpr (threeD)
+            {
+                S.cz[l] += vj*gz;
+            }
+            S.divr[l] -= vj*fac*r2;
+        }
         if constexpr (Corrected && !threeD)
         {
             const T cx = Lxx*gx + Lxy*gy;
@@ -263,7 +279,8 @@ template
     class Diffusion,
     bool Xsph,
     bool Corrected,
-    label Dims
+    label Dims,
+    bool Shift
 >
 void fluidRates
 (
@@ -281,6 +298,8 @@ void fluidRates
     const pairScalar supp2T = sqr(2*h);
     const pairScalar tiny2T = 1e-18*h*h;
     const scalar eps = s.models.xsphEpsilon;
+    const scalar shiftFactor = s.models.shifting.coefficient*h;
+    const scalar surfaceDivR = s.models.shifting.surfaceRatio*s.nDims;
     const vector g = s.g;
 
     const sphParticles& F = s.fluid;
@@ -357,7 +376,7 @@ void fluidRates
             s.fluidCells, celli,
             [&](const label j0, const label jEnd)
             {
-                addBlock<Kernel, Pressure, Xsph, Corrected, true, Dims>
+                addBlock<Kernel, Pressure, Xsph, Corrected, true, Dims, Shift>
                 (
                     K, visc, diff, I, PF, j0, jEnd, supp2T, tiny2T, S
                 );
@@ -368,7 +387,7 @@ void fluidRates
             s.boundaryCells, celli,
             [&](const label j0, const label jEnd)
             {
-                addBlock<Kernel, Pressure, Xsph, Corrected, false, Dims>
+                addBlock<Kernel, Pressure, Xsph, Corrected, false, Dims, Shift>
                 (
                     K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T, S
                 );
@@ -394,6 +413,24 @@ void fluidRates
         const vector a = acc + g;
         rates.dudt[i] = a;
         rates.drdt[i] = Xsph ? ui + eps*xsph : ui;
+        if constexpr (Shift)
+        {
+            // Away from higher concentration, A h |u_i| grad C per unit
+            // time (Lind et al. 2012 with Skillen et al. 2013's D); none at
+            // the free surface, where div r falls below its interior value
+            // (the support is cut there and grad C points into the water)
+            vector gradC(Zero);
+            scalar divr = 0;
+            for (label l = 0; l < L; ++l)
+            {
+                gradC += vector(S.cx[l], S.cy[l], S.cz[l]);
+                divr += scalar(S.divr[l]);
+            }
+            if (divr >= surfaceDivR)
+            {
+                rates.drdt[i] -= (shiftFactor*mag(ui))*gradC;
+            }
+        }
         rates.drhodtFluid[i] = drhoi;
         if (diffusion)
         {

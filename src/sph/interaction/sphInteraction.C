@@ -20,6 +20,30 @@ namespace sphInteraction
 template
 <
     class Kernel, class Pressure, class Viscosity, class Diffusion,
+    bool Xsph, bool Corrected, label Dims
+>
+void withShifting
+(
+    const sphSystem& s, const Kernel& K, const Viscosity& visc,
+    const Diffusion& diff, sphRates& rates
+)
+{
+    if (s.models.shifting.active())
+        fluidRates
+        <
+            Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, Dims, true
+        >(s, K, visc, diff, rates);
+    else
+        fluidRates
+        <
+            Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, Dims, false
+        >(s, K, visc, diff, rates);
+}
+
+
+template
+<
+    class Kernel, class Pressure, class Viscosity, class Diffusion,
     bool Xsph, bool Corrected
 >
 void withDims
@@ -30,10 +54,10 @@ void withDims
 {
     // A 2D case with any other empty direction takes the 3D loop
     if (s.nDims == 2 && s.emptyDir == 2)
-        fluidRates<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 2>
+        withShifting<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 2>
             (s, K, visc, diff, rates);
     else
-        fluidRates<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 3>
+        withShifting<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 3>
             (s, K, visc, diff, rates);
 }
 

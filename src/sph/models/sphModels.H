@@ -9,7 +9,8 @@ Class
 Description
     The model set of a run, each family reading and checking its own
     entries of constant/sphProperties: momentum form, viscosity, density
-    diffusion, XSPH, kernel gradient correction, boundary treatment,
+    diffusion, XSPH, particle shifting, kernel gradient correction, boundary
+    treatment,
     density filter and time scheme (docs/method.md).
 
     The particle loops are templates on the per-pair policies of these
@@ -25,6 +26,7 @@ Description
 #include "viscosityModel.H"
 #include "densityDiffusionModel.H"
 #include "kernelCorrectionModel.H"
+#include "shiftingModel.H"
 #include "boundaryModel.H"
 #include "densityFilterModel.H"
 #include "timeSchemeModel.H"
@@ -43,6 +45,9 @@ public:
     //- XSPH coefficient (0: off; docs/method.md, section 8)
     scalar xsphEpsilon;
 
+    //- Particle shifting (docs/method.md, section 8a)
+    shiftingModel shifting;
+
     //- Kernel gradient correction (docs/method.md, section 5a)
     kernelCorrectionModel kernelCorrection;
 
@@ -56,6 +61,7 @@ public:
         viscosity(settings, transport),
         diffusion(settings),
         xsphEpsilon(settings.getScalar("xsphEpsilon", 0.5, 0, 1)),
+        shifting(settings),
         kernelCorrection(settings),
         boundary(settings),
         filter(settings),

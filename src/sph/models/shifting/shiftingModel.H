@@ -1,0 +1,43 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+-------------------------------------------------------------------------------
+Class
+    Foam::shiftingModel
+
+Description
+    Particle shifting (docs/method.md, section 8a): entries
+    `shiftingCoefficient A;` (0, the default, switches it off; 2 is
+    DualSPHysics' ShiftCoef -2) and `shiftingSurfaceRatio f;` (a particle
+    whose div r is below f times the number of dimensions is at the free
+    surface and is not shifted).
+
+SourceFiles
+    shiftingModel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef shiftingModel_H
+#define shiftingModel_H
+
+#include "sphSettings.H"
+
+namespace Foam
+{
+
+class shiftingModel
+{
+public:
+
+    scalar coefficient;
+    scalar surfaceRatio;
+
+    explicit shiftingModel(const sphSettings& settings);
+
+    bool active() const { return coefficient > 0; }
+};
+
+} // End namespace Foam
+
+#endif
