@@ -4,9 +4,11 @@
 #
 # A small 3D dam break (a mesh without empty patches runs in 3D): the walls
 # hold the water on every side, the water volume stays the seeded volume
-# and the front advances.
+# and the front advances. The 3D pair loop with the options whose terms
+# have a 2D and a 3D form (shifting, diffusion, modified boundaries) gives
+# the same bits on 1 and 2 threads.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 6
+plan 8
 
 case="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
     damBreak3D)" || exit 1
@@ -21,3 +23,18 @@ check "3D dam break runs in 3 dimensions" \
 
 runChecker "3D dam break" "$testLib/checkDamBreak.py" "$case" --dx 0.01 \
     --advance 0.05
+
+for threads in 1 2
+do
+    options="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
+        "damBreak3DOptions$threads")" || exit 1
+    echo "shiftingCoefficient 2; densityDiffusion fourtakas; boundary mdbc;" \
+        >> "$options/constant/sphProperties"
+    OMP_NUM_THREADS=$threads check \
+        "3D dam break with shifting, fourtakas and mdbc runs on $threads thread(s)" \
+        runSolver "$options"
+done
+sameFiles "3D with shifting, fourtakas and mdbc: 1 and 2 threads identical" \
+    "$testRunDir/damBreak3DOptions1/0.12" "$testRunDir/damBreak3DOptions2/0.12" \
+    4 lagrangian/sphCloud/positions lagrangian/sphCloud/U \
+    lagrangian/sphCloud/rho lagrangian/sphCloud/p
