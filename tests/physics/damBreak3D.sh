@@ -8,7 +8,7 @@
 # have a 2D and a 3D form (shifting, diffusion, modified boundaries) gives
 # the same bits on 1 and 2 threads.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 8
+plan 9
 
 case="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
     damBreak3D)" || exit 1
