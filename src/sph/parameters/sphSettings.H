@@ -86,6 +86,15 @@ public:
             log(key, value);
         }
 
+        //- The same for a list of names, written as the file would have
+        //  it, on one line at any length
+        void logEntry(const word& key, const wordList& names) const
+        {
+            OStringStream os;
+            names.writeList(os, 0);
+            logEntry(key, withoutListSize(os.str()));
+        }
+
         //- A real number in [minValue, maxValue] ((minValue, maxValue] if
         //  minOpen), default deflt
         scalar getScalar

@@ -154,18 +154,14 @@ Foam::sphSolver::sphSolver
     );
     {
         const wordList surfaces(sphSolidSurfaces::names(params_.dict()));
-        OStringStream names;
-        names << "(";
-        forAll(surfaces, i)
+        if (surfaces.empty())
         {
-            names << (i ? " " : "") << surfaces[i];
+            params_.settings.logEntry(sphSolidSurfaces::keyword, "(none)");
         }
-        names << ")";
-        params_.settings.logEntry
-        (
-            sphSolidSurfaces::keyword,
-            surfaces.empty() ? string("(none)") : string(names.str())
-        );
+        else
+        {
+            params_.settings.logEntry(sphSolidSurfaces::keyword, surfaces);
+        }
     }
     params_.settings.checkUnknownEntries();
 
