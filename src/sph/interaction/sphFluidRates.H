@@ -72,6 +72,9 @@ struct laneSums
     T drho[L] = {}, diag[L] = {}, maxMu[L] = {};
     //- Particle shifting: grad C and div r (sums of V_j grad W_ij)
     T cx[L] = {}, cy[L] = {}, cz[L] = {}, divr[L] = {};
+    //- Mass of the boundary particles within the support (shifting off
+    //  next to walls)
+    T mb[L] = {};
 };
 
 
@@ -200,6 +203,10 @@ inline void addBlock
                 S.cz[l] += vj*gz;
             }
             S.divr[l] -= vj*fac*r2;
+            if constexpr (!FluidPair)
+            {
+                S.mb[l] += mj;
+            }
         }
         if constexpr (Corrected && !threeD)
         {
@@ -300,6 +307,7 @@ void fluidRates
     const scalar eps = s.models.xsphEpsilon;
     const scalar shiftFactor = s.models.shifting.coefficient*h;
     const scalar surfaceDivR = s.models.shifting.surfaceRatio*s.nDims;
+    const bool shiftNearWalls = s.models.shifting.nearWalls;
     const vector g = s.g;
 
     const sphParticles& F = s.fluid;
@@ -418,15 +426,18 @@ void fluidRates
             // Away from higher concentration, A h |u_i| grad C per unit
             // time (Lind et al. 2012 with Skillen et al. 2013's D); none at
             // the free surface, where div r falls below its interior value
-            // (the support is cut there and grad C points into the water)
+            // (the support is cut there and grad C points into the water);
+            // with shiftingNearWalls off none next to a wall either
             vector gradC(Zero);
             scalar divr = 0;
+            scalar mb = 0;
             for (label l = 0; l < L; ++l)
             {
                 gradC += vector(S.cx[l], S.cy[l], S.cz[l]);
                 divr += scalar(S.divr[l]);
+                mb += scalar(S.mb[l]);
             }
-            if (divr >= surfaceDivR)
+            if (divr >= surfaceDivR && (shiftNearWalls || mb == 0))
             {
                 rates.drdt[i] -= (shiftFactor*mag(ui))*gradC;
             }

@@ -117,6 +117,14 @@ Foam::word Foam::sphSettings::getWord
 }
 
 
+bool Foam::sphSettings::getOnOff(const word& key, const bool deflt) const
+{
+    enum class onOff { off, on };
+    static const Enum<onOff> names({ { onOff::off, "off" }, { onOff::on, "on" } });
+    return getEnum(names, key, deflt ? onOff::on : onOff::off) == onOff::on;
+}
+
+
 void Foam::sphSettings::addDerived
 (
     const word& key,

@@ -119,6 +119,9 @@ public:
         //  a run-time selection table)
         word getWord(const word& key, const word& deflt) const;
 
+        //- A switch written on or off (only those two), default deflt
+        bool getOnOff(const word& key, const bool deflt) const;
+
         //- One of the names of an Enum, default deflt
         template<class EnumType>
         EnumType getEnum

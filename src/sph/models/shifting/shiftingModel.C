@@ -9,5 +9,6 @@
 Foam::shiftingModel::shiftingModel(const sphSettings& settings)
 :
     coefficient(settings.getScalar("shiftingCoefficient", 0, 0, 10)),
-    surfaceRatio(settings.getScalar("shiftingSurfaceRatio", 0.75, 0, 1, true))
+    surfaceRatio(settings.getScalar("shiftingSurfaceRatio", 0.75, 0, 1, true)),
+    nearWalls(settings.getOnOff("shiftingNearWalls", true))
 {}

@@ -11,7 +11,9 @@ Description
     `shiftingCoefficient A;` (0, the default, switches it off; 2 is
     DualSPHysics' ShiftCoef -2) and `shiftingSurfaceRatio f;` (a particle
     whose div r is below f times the number of dimensions is at the free
-    surface and is not shifted).
+    surface and is not shifted), `shiftingNearWalls on | off;` (off: a
+    fluid particle with a boundary particle within its support is not
+    shifted, as DualSPHysics' ShiftMode 1; default on).
 
 SourceFiles
     shiftingModel.C
@@ -32,6 +34,7 @@ public:
 
     scalar coefficient;
     scalar surfaceRatio;
+    bool nearWalls;
 
     explicit shiftingModel(const sphSettings& settings);
 

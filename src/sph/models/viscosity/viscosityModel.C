@@ -14,14 +14,6 @@ const Foam::Enum<Foam::viscosityModel::model> Foam::viscosityModel::names
 });
 
 
-const Foam::Enum<Foam::viscosityModel::switchState>
-Foam::viscosityModel::offOn
-({
-    { switchState::off, "off" },
-    { switchState::on, "on" },
-});
-
-
 Foam::viscosityModel::viscosityModel
 (
     const sphSettings& settings,
@@ -32,7 +24,7 @@ Foam::viscosityModel::viscosityModel
     alpha(settings.getScalar("alpha", 0.05, 0, 1)),
     wallFactor(settings.getScalar("wallViscosityFactor", 1, 0, 10)),
     nu(0),
-    sps(settings.getEnum(offOn, "sps", switchState::off) == switchState::on)
+    sps(settings.getOnOff("sps", false))
 {
     if (type != model::laminar)
     {

@@ -45,9 +45,6 @@ public:
     enum class model { artificial, laminar };
     static const Enum<model> names;
 
-    enum class switchState { off, on };
-    static const Enum<switchState> offOn;
-
     model type;
 
     //- Artificial viscosity coefficient
