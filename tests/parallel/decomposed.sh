@@ -114,7 +114,7 @@ do
     same "$entries: 2 ranks restarted equal serial" "$one" "$halfway" $endTime
 done <<EOF2
 densityDiffusion fourtakas; densityFilter none; wallViscosityFactor 0; shiftingCoefficient 2;
-boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls;
+boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls; shiftingCoefficient 1; shiftingNearWalls off;
 kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc; wallViscosityFactor 0.5;
 EOF2
 

@@ -224,6 +224,6 @@ do
     fi
 done <<'OPTIONS'
 densityDiffusion fourtakas; densityFilter none; wallViscosityFactor 0; shiftingCoefficient 2
-boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls
+boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls; shiftingCoefficient 1; shiftingNearWalls off
 kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc; wallViscosityFactor 0.5
 OPTIONS

@@ -5,7 +5,8 @@
 \*---------------------------------------------------------------------------*/
 // Known answers for the parts of the method the other tests do not reach:
 // the Shepard filter, XSPH, Monaghan's artificial viscosity, the density
-// rate of the dynamic boundary particles and the CFL time step. Expected
+// rate of the dynamic boundary particles, particle shifting and the CFL
+// time step. Expected
 // values are computed here, pair by pair, from the formulas (kernel->W and
 // kernel->dWdr only), not from the library's loops.
 #include <catch2/catch.hpp>
@@ -437,6 +438,111 @@ TEST_CASE("boundary density rate next to a moving fluid particle", "[boundary]")
     sphRates r0;
     still().computeRates(r0);
     CHECK(max(mag(r0.drhodtBoundary)) == 0);
+}
+
+
+TEST_CASE("shifting: -A h |u| grad C inside, none at the free surface, none next to a wall when off", "[shifting]")
+{
+    // A 7 x 7 block of water at spacing dx, every particle moving at U,
+    // the centre one displaced; a wall row one dx under the bottom row
+    const scalar dx = 0.01, rho0 = 1000, m = rho0*dx*dx, A = 2;
+    const vector U(0.4, -0.3, 0);
+    std::vector<particle> fluid, wall;
+    for (label iy = -3; iy <= 3; ++iy)
+    {
+        for (label ix = -3; ix <= 3; ++ix)
+        {
+            const point r = (ix == 0 && iy == 0)
+              ? point(0.0023, 0.0011, 0) : point(ix*dx, iy*dx, 0);
+            fluid.push_back({r, U, rho0*(1 + 0.001*(ix + 2*iy)), m});
+        }
+    }
+    for (label ix = -6; ix <= 6; ++ix)
+    {
+        wall.push_back({point(ix*dx, -4*dx, 0), Zero, rho0, m});
+    }
+    const label centre = 24, bottom = 3, top = 45;
+
+    for (const word nearWalls : {"on", "off"})
+    {
+        smallSystem s
+        (
+            "xsphEpsilon 0; shiftingCoefficient 2; shiftingNearWalls "
+          + nearWalls + ";",
+            fluid, wall
+        );
+        sphRates rates;
+        s().computeRates(rates);
+        const sphParticles& F = s().fluid;
+        const sphParticles& B = s().boundary;
+        const sphKernel& K = s().kernel();
+        const scalar h = s().h;
+        INFO("shiftingNearWalls " << nearWalls);
+
+        // grad C_i and div r_i over fluid and boundary neighbours
+        auto sums = [&](const label id, vector& gradC, scalar& divr, scalar& scale)
+        {
+            const point ri = F.r[byId(F, id)];
+            gradC = Zero;
+            divr = 0;
+            scale = 0;
+            for (const sphParticles* P : {&F, &B})
+            {
+                forAll(P->r, j)
+                {
+                    const vector g = gradW(K, ri, P->r[j]);
+                    const scalar V = P->m[j]/P->rho[j];
+                    gradC += V*g;
+                    divr -= V*((ri - P->r[j]) & g);
+                    scale += V*mag(g);
+                }
+            }
+        };
+        vector gradC;
+        scalar divr, scale;
+
+        // Inside: drifts down grad C, A h |u| grad C per unit time
+        sums(centre, gradC, divr, scale);
+        REQUIRE(divr > 0.75*2);
+        REQUIRE(mag(gradC) > 0.03*scale);
+        const vector shift = rates.drdt[byId(F, centre)] - U;
+        for (label d = 0; d < 2; ++d)
+        {
+            CHECK
+            (
+                shift[d]
+             == Approx(-A*h*mag(U)*gradC[d]).margin(1e-4*A*h*mag(U)*scale)
+            );
+        }
+        CHECK((shift & gradC) < 0);
+
+        // At the free surface (div r cut by the missing water): none
+        sums(top, gradC, divr, scale);
+        REQUIRE(divr < 0.75*2);
+        CHECK(rates.drdt[byId(F, top)] == U);
+
+        // Next to the wall: shifted with on, not with off
+        sums(bottom, gradC, divr, scale);
+        REQUIRE(divr > 0.75*2);
+        REQUIRE(mag(gradC) > 1e-3*scale);
+        const vector wallShift = rates.drdt[byId(F, bottom)] - U;
+        if (nearWalls == "on")
+        {
+            for (label d = 0; d < 2; ++d)
+            {
+                CHECK
+                (
+                    wallShift[d]
+                 == Approx(-A*h*mag(U)*gradC[d]).margin(1e-4*A*h*mag(U)*scale)
+                );
+            }
+            CHECK(mag(wallShift) > 0);
+        }
+        else
+        {
+            CHECK(wallShift == vector::zero);
+        }
+    }
 }
 
 
