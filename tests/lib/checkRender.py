@@ -3,7 +3,13 @@
 """Checks of sphRender's pictures (1200 x 600, the particles coloured by p
 over grey walls, a colour bar on the right): each picture has that size,
 shows the walls' grey, and shows coloured particles in its left half, away
-from the colour bar. Prints one PASS/FAIL line per picture."""
+from the colour bar. Prints one PASS/FAIL line per picture.
+
+    checkRender.py [--3d] PICTURE...
+
+--3d: a 3D case's picture, whose walls are faint (not the walls' grey):
+coloured particles left of the colour bar, over at least a tenth of the
+picture's height."""
 import os
 import sys
 
@@ -16,7 +22,8 @@ def report(name, ok, why):
     print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
 
 
-for path in sys.argv[1:]:
+threeD = "--3d" in sys.argv[1:]
+for path in [a for a in sys.argv[1:] if a != "--3d"]:
     name = "sphRender picture %s" % os.path.basename(path)
     if not os.path.isfile(path):
         report(name, False, "no file %s" % path)
@@ -27,6 +34,19 @@ for path in sys.argv[1:]:
     w, h, _ = r.GetOutput().GetDimensions()
     rgb = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3]
     rgb = rgb.reshape(h, w, 3).astype(int)
+    if threeD:
+        # Coloured: the channels differ by more than 60 (the background
+        # differs by 28), left of the colour bar
+        part = rgb[:, : 1000]
+        mask = (part.max(axis=2) - part.min(axis=2)) > 60
+        rows = np.nonzero(mask.any(axis=1))[0]
+        tall = rows.max() - rows.min() + 1 if rows.size else 0
+        report("%s: 1200 x 600, coloured particles (%d pixels) over %d"
+               " rows" % (name, mask.sum(), tall),
+               (w, h) == (1200, 600) and mask.sum() > 2000 and tall > h/10,
+               "size %d x %d, %d coloured pixels over %d rows"
+               % (w, h, mask.sum(), tall))
+        continue
     grey = (np.abs(rgb - 77).max(axis=2) <= 3).sum()
     left = rgb[:, : w // 2]
     # Coloured: far from grey (the channels differ by more than 40)

@@ -8,7 +8,7 @@
 # have a 2D and a 3D form (shifting, diffusion, modified boundaries) gives
 # the same bits on 1 and 2 threads.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 9
+plan 11
 
 case="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
     damBreak3D)" || exit 1
@@ -23,6 +23,16 @@ check "3D dam break runs in 3 dimensions" \
 
 runChecker "3D dam break" "$testLib/checkDamBreak.py" "$case" --dx 0.01 \
     --advance 0.05
+
+# sphRender's 3D view: the water seen from above and aside
+if sphRender -case "$case" -out "$case/pictures" 0.12 > "$case/log.sphRender" 2>&1
+then
+    pass "sphRender runs on a 3D case"
+    runChecker "sphRender 3D picture" "$testLib/checkRender.py" --3d \
+        "$case/pictures/particles_p_0.12.png"
+else
+    fail "sphRender runs on a 3D case" "$(tail -n 3 "$case/log.sphRender")"
+fi
 
 for threads in 1 2
 do

@@ -4,17 +4,54 @@
 
 Opens the case with ParaView's OpenFOAM reader (the sphCloud particles, as a
 user would) and the boundary particles (VTK/sphBoundary.vtk), colours the
-fluid particles by pressure and saves a PNG per time.
+fluid particles by pressure and saves a PNG per time. A 2D case is seen
+square on; a 3D case from above and aside (gravity, constant/g, points
+down the picture), through faint walls.
 
     sphRender [-case DIR] [-out DIR] [-field p] TIME [TIME ...]
 """
 import argparse
 import os
+import re
 import sys
 
 from paraview.simple import (
     CreateRenderView, GetColorTransferFunction, LegacyVTKReader,
     OpenFOAMReader, ResetCamera, SaveScreenshot, Show, ColorBy)
+
+
+def gravity(case):
+    """The direction of constant/g (0 -1 0 if it cannot be read)."""
+    try:
+        text = open(os.path.join(case, "constant", "g")).read()
+        m = re.search(r"^\s*value\s*\(([^)]*)\)", text, re.M)
+        g = [float(v) for v in m.group(1).split()]
+        n = sum(v*v for v in g)**0.5
+        if len(g) == 3 and n > 0:
+            return [v/n for v in g]
+    except (OSError, AttributeError, ValueError):
+        pass
+    return [0.0, -1.0, 0.0]
+
+
+def view3D(view, bounds, g):
+    """Camera above and aside of the box of bounds: from the side of the
+    box's longer horizontal span, raised 30 degrees, turned 30 degrees."""
+    up = [-v for v in g]
+    centre = [0.5*(bounds[2*k] + bounds[2*k + 1]) for k in range(3)]
+    span = [bounds[2*k + 1] - bounds[2*k] for k in range(3)]
+    horizontal = [k for k in range(3) if abs(up[k]) < 0.9]
+    along = max(horizontal, key=lambda k: span[k])
+    across = [k for k in horizontal if k != along][0]
+    look = [0.0, 0.0, 0.0]
+    look[across] = -0.75
+    look[along] = -0.43
+    look = [look[k] + 0.5*up[k] for k in range(3)]
+    size = max(span)
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[k] - 1.8*size*look[k] for k in range(3)]
+    view.CameraViewUp = up
+    view.CameraViewAngle = 30
 
 
 def main(argv):
@@ -50,19 +87,32 @@ def main(argv):
     ColorBy(fluid, ("POINTS", a.field))
     lut = GetColorTransferFunction(a.field)
     boundary_file = os.path.join(case, "VTK", "sphBoundary.vtk")
+    bounds = None
     if os.path.exists(boundary_file):
-        walls = Show(LegacyVTKReader(FileNames=[boundary_file]), view)
+        wallReader = LegacyVTKReader(FileNames=[boundary_file])
+        wallReader.UpdatePipeline()
+        bounds = wallReader.GetDataInformation().GetBounds()
+        walls = Show(wallReader, view)
         walls.SetRepresentationType("Points")
         walls.PointSize = 3
         ColorBy(walls, None)
         walls.AmbientColor = walls.DiffuseColor = [0.3, 0.3, 0.3]
+    threeD = bounds is not None and min(
+        bounds[2*k + 1] - bounds[2*k] for k in range(3)) > 0
+    if threeD:
+        # Walls in front would hide the water: faint, the water drawn
+        # through them
+        walls.Opacity = 0.3
     fluid.SetScalarBarVisibility(view, True)
 
     for t in a.times:
         view.ViewTime = t
         reader.UpdatePipeline(t)
         fluid.RescaleTransferFunctionToDataRange(False, True)
-        ResetCamera(view)
+        if threeD:
+            view3D(view, bounds, gravity(case))
+        else:
+            ResetCamera(view)
         path = os.path.join(a.out, "particles_%s_%g.png" % (a.field, t))
         SaveScreenshot(path, view, ImageResolution=[1200, 600])
         print("sphRender: %s" % path)
