@@ -41,9 +41,15 @@ struct latticeCase
     autoPtr<sphParameters> params;
     autoPtr<sphSystem> system;
 
-    latticeCase(const word& kernel, const label nDims, const label n)
+    latticeCase
+    (
+        const word& kernel,
+        const label nDims,
+        const label n,
+        const std::string& more = ""
+    )
     :
-        dict(sphTest::settings("dx 0.01; kernel " + kernel + ";"))
+        dict(sphTest::settings("dx 0.01; kernel " + kernel + "; " + more))
     {
         params.reset(new sphParameters(dict));
         const scalar dx = params->dx;
@@ -210,6 +216,78 @@ TEST_CASE("the gradient of a linear field is reproduced in the interior", "[kern
             }
             INFO(name << " in " << nDims << "D: max relative error " << err);
             CHECK(err < 0.025);
+        }
+    }
+}
+
+
+TEST_CASE("kernelGradientCorrection lattice: sum V r (x) grad W = I on the lattice, W unchanged", "[kernel]")
+{
+    const vector a(3, -2, 0.5);
+    for (const word& name : kernelNames)
+    {
+        for (const label nDims : {2, 3})
+        {
+            const label n = nDims == 2 ? 24 : 12;
+            latticeCase plain(name, nDims, n);
+            latticeCase c(name, nDims, n, "kernelGradientCorrection lattice;");
+            const sphSystem& s = c.system();
+            const sphParticles& F = s.fluid;
+
+            // The factor: the lattice sum of the unscaled kernel
+            const scalar kappa =
+                plain.system->kernel->latticeGradientSum(c.params->dx);
+            INFO(name << " in " << nDims << "D: lattice sum " << kappa);
+            // About 1 % off (either way: 0.992 Wendland, 1.016 cubic
+            // spline in 2D), so the test would see an unscaled gradient
+            CHECK(mag(kappa - 1) < 0.05);
+            CHECK(mag(kappa - 1) > 1e-3);
+            CHECK(s.kernel->latticeGradientSum(c.params->dx) == Approx(1).epsilon(1e-12));
+            for (const scalar r : {0.3, 1.1, 1.9})
+            {
+                const scalar rr = r*s.h;
+                CHECK(s.kernel->W(rr) == plain.system->kernel->W(rr));
+                CHECK(s.kernel->dWdr(rr) == Approx(plain.system->kernel->dWdr(rr)/kappa).epsilon(1e-14));
+            }
+
+            scalarField sumW, nNei;
+            vectorField sumGradW;
+            tensorField moment;
+            sphInteraction::kernelSums(s, sumW, sumGradW, moment, nNei);
+            tensor I(Zero);
+            for (label d = 0; d < nDims; ++d) I(d, d) = 1;
+
+            vector aExpected(a);
+            if (nDims == 2) aExpected.z() = 0;
+            label nInterior = 0;
+            scalar errMoment = 0, errGrad = 0;
+            forAll(F.r, i)
+            {
+                if (!c.interior(F.r[i], nDims, n)) continue;
+                ++nInterior;
+                errMoment = max(errMoment, mag(moment[i] - I));
+                vector grad(Zero);
+                s.fluidCells.forNeighbours
+                (
+                    F.cell[i],
+                    [&](const label j)
+                    {
+                        const vector d = F.r[i] - F.r[j];
+                        const scalar r = mag(d);
+                        if (r > 0 && r < s.kernel->support())
+                        {
+                            grad += F.m[j]/F.rho[j]*((a & F.r[j]) - (a & F.r[i]))
+                               *s.kernel->dWdr(r)/r*d;
+                        }
+                    }
+                );
+                errGrad = max(errGrad, mag(grad - aExpected)/mag(aExpected));
+            }
+            INFO(nInterior << " interior particles, max |moment - I| "
+                << errMoment << ", linear gradient error " << errGrad);
+            REQUIRE(nInterior > 0);
+            CHECK(errMoment < 1e-10);
+            CHECK(errGrad < 1e-10);
         }
     }
 }

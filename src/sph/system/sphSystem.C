@@ -81,6 +81,14 @@ Foam::sphSystem::sphSystem
             << "boundary mdbc needs the wall point of every boundary"
             << " particle" << abort(FatalError);
     }
+    if (models.kernelCorrection.lattice())
+    {
+        // Every rank and restart computes the same factor from dx alone
+        const scalar sum = kernel->latticeGradientSum(params.dx);
+        kernel->scaleGradient(1/sum);
+        Info<< "Kernel gradient divided by its sum over the seeding lattice, "
+            << sum << nl;
+    }
     if (decomposition)
     {
         decomposition->selectBoundary(boundary);

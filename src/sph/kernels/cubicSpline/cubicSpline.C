@@ -23,5 +23,6 @@ Foam::sphKernels::cubicSpline::cubicSpline(const label nDims, const scalar h)
 :
     sphKernelBase<cubicSpline>(nDims, h),
     invH_(1/h),
-    aD_(normalisation(nDims, h, 10/(7*pi), 1/pi))
+    aD_(normalisation(nDims, h, 10/(7*pi), 1/pi)),
+    aDGrad_(aD_)
 {}

@@ -30,6 +30,9 @@ class cubicSpline
 {
     const scalar invH_;
     const scalar aD_;
+    //- a_D of the gradient: a_D, or a_D over the lattice sum
+    //  (scaleGradient)
+    scalar aDGrad_;
 
 public:
 
@@ -51,6 +54,12 @@ public:
         return q < T(1) ? inner : (q < T(2) ? outer : T(0));
     }
 
+    //- Scale the gradient (not W) by f
+    virtual void scaleGradient(const scalar f)
+    {
+        aDGrad_ = f*aD_;
+    }
+
     //- (dW/dr)/r
     template<class T, class = ifFloating<T>>
     inline T gradFactor(const T r) const
@@ -59,8 +68,8 @@ public:
         const T invH2 = T(invH_)*T(invH_);
         const T t = T(2) - q;
         // q >= 1 in the outer branch, so the division is safe where used
-        const T outer = T(-0.75)*T(aD_)*t*t/(q < T(1) ? T(1) : q)*invH2;
-        const T inner = T(aD_)*(T(-3) + T(2.25)*q)*invH2;
+        const T outer = T(-0.75)*T(aDGrad_)*t*t/(q < T(1) ? T(1) : q)*invH2;
+        const T inner = T(aDGrad_)*(T(-3) + T(2.25)*q)*invH2;
         return q < T(1) ? inner : (q < T(2) ? outer : T(0));
     }
 };

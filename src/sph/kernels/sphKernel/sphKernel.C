@@ -76,3 +76,28 @@ Foam::scalar Foam::sphKernel::normalisation
         << exit(FatalError);
     return 0;
 }
+
+
+Foam::scalar Foam::sphKernel::latticeGradientSum(const scalar dx) const
+{
+    const label n = ceil(support()/dx);
+    const label nz = nDims_ == 3 ? n : 0;
+    const scalar V = nDims_ == 3 ? dx*dx*dx : dx*dx;
+    scalar sum = 0;
+    for (label i = -n; i <= n; ++i)
+    {
+        for (label j = -n; j <= n; ++j)
+        {
+            for (label k = -nz; k <= nz; ++k)
+            {
+                const scalar r = dx*std::sqrt(scalar(i*i + j*j + k*k));
+                if (r > 0 && r < support())
+                {
+                    // r_j . grad W(r_j) = r dW/dr
+                    sum -= V*r*dWdr(r);
+                }
+            }
+        }
+    }
+    return sum/nDims_;
+}

@@ -107,6 +107,14 @@ public:
 
         //- Radial derivative dW/dr at distance r
         virtual scalar dWdr(const scalar r) const = 0;
+
+        //- Scale the gradient (dWdr and the pair loop's, not W) by f
+        virtual void scaleGradient(const scalar f) = 0;
+
+        //- -(1/nDims) sum_j V r_j . grad W(r_j) over the points r_j != 0
+        //  of a square lattice of spacing dx (V = dx^nDims): 1 for the
+        //  continuous integral, 0.992 for Wendland at h = 1.41 dx in 2D
+        scalar latticeGradientSum(const scalar dx) const;
 };
 
 } // End namespace Foam

@@ -23,5 +23,6 @@ Foam::sphKernels::wendlandC2::wendlandC2(const label nDims, const scalar h)
 :
     sphKernelBase<wendlandC2>(nDims, h),
     invH_(1/h),
-    aD_(normalisation(nDims, h, 7/(4*pi), 21/(16*pi)))
+    aD_(normalisation(nDims, h, 7/(4*pi), 21/(16*pi))),
+    aDGrad_(aD_)
 {}

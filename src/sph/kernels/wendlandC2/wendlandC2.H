@@ -29,6 +29,9 @@ class wendlandC2
 {
     const scalar invH_;
     const scalar aD_;
+    //- a_D of the gradient: a_D, or a_D over the lattice sum
+    //  (scaleGradient)
+    scalar aDGrad_;
 
 public:
 
@@ -49,6 +52,12 @@ public:
         return T(aD_)*t2*t2*(T(2)*q + T(1));
     }
 
+    //- Scale the gradient (not W) by f
+    virtual void scaleGradient(const scalar f)
+    {
+        aDGrad_ = f*aD_;
+    }
+
     //- (dW/dr)/r = -5 a_D (1 - q/2)^3/h^2
     template<class T, class = ifFloating<T>>
     inline T gradFactor(const T r) const
@@ -56,7 +65,7 @@ public:
         const T q = r*T(invH_);
         const T t1 = T(1) - T(0.5)*q;
         const T t = t1 > T(0) ? t1 : T(0);
-        return T(-5)*T(aD_)*t*t*t*T(invH_)*T(invH_);
+        return T(-5)*T(aDGrad_)*t*t*t*T(invH_)*T(invH_);
     }
 };
 

@@ -12,6 +12,7 @@ Foam::kernelCorrectionModel::names
     { mode::off, "off" },
     { mode::on, "on" },
     { mode::interior, "interior" },
+    { mode::lattice, "lattice" },
 });
 
 

@@ -7,8 +7,11 @@ Class
     Foam::kernelCorrectionModel
 
 Description
-    Entry `kernelGradientCorrection off | on | interior` (docs/method.md,
-    section 5a; sphKernelGradientCorrection.H).
+    Entry `kernelGradientCorrection off | on | interior | lattice`
+    (docs/method.md, section 5a): on and interior correct each particle's
+    gradient by its own matrix (sphKernelGradientCorrection.H); lattice
+    divides the kernel's gradient once by its sum over the seeding lattice
+    (sphKernel::latticeGradientSum), the same for every pair.
 
 SourceFiles
     kernelCorrectionModel.C
@@ -27,14 +30,18 @@ class kernelCorrectionModel
 {
 public:
 
-    enum class mode { off, on, interior };
+    enum class mode { off, on, interior, lattice };
     static const Enum<mode> names;
 
     mode type;
 
     explicit kernelCorrectionModel(const sphSettings& settings);
 
-    bool active() const { return type != mode::off; }
+    //- A correction matrix per particle (on, interior)
+    bool active() const { return type == mode::on || type == mode::interior; }
+
+    //- The kernel's gradient scaled once (lattice)
+    bool lattice() const { return type == mode::lattice; }
 };
 
 } // End namespace Foam

@@ -96,8 +96,9 @@ struct artificialViscosity
         const T magMu = mu < T(0) ? -mu : mu;
         maxMu = maxMu > magMu ? maxMu : magMu;
         // Zero for separating pairs (vr >= 0), without a branch (the pair
-        // loop is vectorised)
-        const T muApproach = T(h)*(vr < T(0) ? vr : T(0))/(r2 + T(eta2));
+        // loop is vectorised): the same bits as h min(vr, 0)/(r^2 + eta^2)
+        // without its division
+        const T muApproach = vr < T(0) ? mu : T(0);
         return T(-alpha)*(ci + cj)*muApproach/(rhoi + rhoj);
     }
 
