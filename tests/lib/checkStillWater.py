@@ -20,6 +20,8 @@ ap.add_argument("--tol", type=float, default=0.01,
                 help="allowed |p/(rho g (H - y)) - 1|")
 ap.add_argument("--rho0", type=float, default=1000)
 ap.add_argument("--g", type=float, default=9.81)
+ap.add_argument("--label", default="still water",
+                help="what the check lines begin with")
 a = ap.parse_args()
 
 
@@ -46,7 +48,7 @@ for name in ("wallProbes", "insideProbes"):
     try:
         locations, rows = readProbes(name)
     except (IndexError, OSError) as e:
-        report("still water: %s written" % name, False, str(e))
+        report(a.label + ": " + "%s written" % name, False, str(e))
         continue
     worst, where = 0.0, None
     for k, loc in enumerate(locations):
@@ -57,7 +59,7 @@ for name in ("wallProbes", "insideProbes"):
                 if abs(err) > abs(worst):
                     worst, where = err, (loc, t, p[k], exact)
     late = [t for t, _ in rows if t >= a.t0 - 1e-9]
-    report("still water: %s within %.0f%% of rho g (H - y) from t = %g s"
+    report(a.label + ": " + "%s within %.0f%% of rho g (H - y) from t = %g s"
            " (worst %+.2f%%)" % (name, 100 * a.tol, a.t0, 100 * worst),
            late and abs(worst) <= a.tol,
            "at %s, t = %s: p = %.1f Pa, rho g (H - y) = %.1f Pa" % where
@@ -84,7 +86,7 @@ gaps = {
     "right": a.width - sum(rightRow) / len(rightRow) - 0.5 * a.dx,
 }
 worstGap = max(gaps.values())
-report("still water: no gap to the walls larger than dx/2 (%s)"
+report(a.label + ": " + "no gap to the walls larger than dx/2 (%s)"
        % ", ".join("%s %.2f dx" % (k, v / a.dx) for k, v in gaps.items()),
        worstGap <= 0.5 * a.dx, "largest gap %.2f dx" % (worstGap / a.dx))
 
@@ -95,6 +97,6 @@ energy = [sum(0.5 * m * (u[0]**2 + u[1]**2 + u[2]**2)
 quarter = max(1, len(energy) // 4)
 early = sum(energy[:quarter]) / quarter
 late = sum(energy[-quarter:]) / quarter
-report("still water: kinetic energy decays (last quarter / first = %.2g)"
+report(a.label + ": " + "kinetic energy decays (last quarter / first = %.2g)"
        % (late / early if early > 0 else 0), late < early,
        "energies %s" % energy)
