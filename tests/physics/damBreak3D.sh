@@ -5,10 +5,11 @@
 # A small 3D dam break (a mesh without empty patches runs in 3D): the walls
 # hold the water on every side, the water volume stays the seeded volume
 # and the front advances. The 3D pair loop with the options whose terms
-# have a 2D and a 3D form (shifting, diffusion, modified boundaries) gives
-# the same bits on 1 and 2 threads.
+# have a 2D and a 3D form (shifting, diffusion, modified boundaries, the
+# lattice-normalised gradient) gives the same bits on 1 and 2 threads, and
+# across a restart.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 11
+plan 13
 
 case="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
     damBreak3D)" || exit 1
@@ -34,17 +35,33 @@ else
     fail "sphRender runs on a 3D case" "$(tail -n 3 "$case/log.sphRender")"
 fi
 
-for threads in 1 2
+options3D="shiftingCoefficient 2; densityDiffusion fourtakas; boundary mdbc; kernelGradientCorrection lattice;"
+for run in 1 2 Restart
 do
     options="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/damBreak3D" \
-        "damBreak3DOptions$threads")" || exit 1
-    echo "shiftingCoefficient 2; densityDiffusion fourtakas; boundary mdbc;" \
-        >> "$options/constant/sphProperties"
-    OMP_NUM_THREADS=$threads check \
-        "3D dam break with shifting, fourtakas and mdbc runs on $threads thread(s)" \
-        runSolver "$options"
+        "damBreak3DOptions$run")" || exit 1
+    echo "$options3D" >> "$options/constant/sphProperties"
 done
-sameFiles "3D with shifting, fourtakas and mdbc: 1 and 2 threads identical" \
+for threads in 1 2
+do
+    OMP_NUM_THREADS=$threads check \
+        "3D dam break with shifting, fourtakas, mdbc, lattice runs on $threads thread(s)" \
+        runSolver "$testRunDir/damBreak3DOptions$threads"
+done
+sameFiles "3D with shifting, fourtakas, mdbc, lattice: 1 and 2 threads identical" \
     "$testRunDir/damBreak3DOptions1/0.12" "$testRunDir/damBreak3DOptions2/0.12" \
+    4 lagrangian/sphCloud/positions lagrangian/sphCloud/U \
+    lagrangian/sphCloud/rho lagrangian/sphCloud/p
+
+# Stopped at t = 0.06 and restarted on 2 threads: the 1-thread run's bits
+restart="$testRunDir/damBreak3DOptionsRestart"
+setEntry "$restart" system/controlDict endTime 0.06
+OMP_NUM_THREADS=2 runSolver "$restart"
+setEntry "$restart" system/controlDict startFrom latestTime
+setEntry "$restart" system/controlDict endTime 0.12
+OMP_NUM_THREADS=2 check "3D with the same options restarted at t = 0.06 runs" \
+    runSolver "$restart"
+sameFiles "3D with the same options: restarted equals uninterrupted" \
+    "$testRunDir/damBreak3DOptions1/0.12" "$restart/0.12" \
     4 lagrangian/sphCloud/positions lagrangian/sphCloud/U \
     lagrangian/sphCloud/rho lagrangian/sphCloud/p
