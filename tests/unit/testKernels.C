@@ -77,6 +77,30 @@ struct latticeCase
     }
 };
 
+//- The SPH gradient sum_j V_j (f_j - f_i) grad W_ij of f = a . r at
+//  particle i
+vector linearGradient(const sphSystem& s, const label i, const vector& a)
+{
+    const sphParticles& F = s.fluid;
+    const scalar fi = a & F.r[i];
+    vector grad(Zero);
+    s.fluidCells.forNeighbours
+    (
+        F.cell[i],
+        [&](const label j)
+        {
+            const vector d = F.r[i] - F.r[j];
+            const scalar r = mag(d);
+            if (r > 0 && r < s.kernel->support())
+            {
+                const vector gradW = s.kernel->dWdr(r)/r*d;
+                grad += F.m[j]/F.rho[j]*((a & F.r[j]) - fi)*gradW;
+            }
+        }
+    );
+    return grad;
+}
+
 }
 
 
@@ -196,22 +220,7 @@ TEST_CASE("the gradient of a linear field is reproduced in the interior", "[kern
             forAll(F.r, i)
             {
                 if (!c.interior(F.r[i], nDims, n)) continue;
-                vector grad(Zero);
-                const scalar fi = a & F.r[i];
-                s.fluidCells.forNeighbours
-                (
-                    F.cell[i],
-                    [&](const label j)
-                    {
-                        const vector d = F.r[i] - F.r[j];
-                        const scalar r = mag(d);
-                        if (r > 0 && r < s.kernel->support())
-                        {
-                            const vector gradW = s.kernel->dWdr(r)/r*d;
-                            grad += F.m[j]/F.rho[j]*((a & F.r[j]) - fi)*gradW;
-                        }
-                    }
-                );
+                const vector grad = linearGradient(s, i, a);
                 err = max(err, mag(grad - aExpected)/mag(aExpected));
             }
             INFO(name << " in " << nDims << "D: max relative error " << err);
@@ -266,21 +275,7 @@ TEST_CASE("kernelGradientCorrection lattice: sum V r (x) grad W = I on the latti
                 if (!c.interior(F.r[i], nDims, n)) continue;
                 ++nInterior;
                 errMoment = max(errMoment, mag(moment[i] - I));
-                vector grad(Zero);
-                s.fluidCells.forNeighbours
-                (
-                    F.cell[i],
-                    [&](const label j)
-                    {
-                        const vector d = F.r[i] - F.r[j];
-                        const scalar r = mag(d);
-                        if (r > 0 && r < s.kernel->support())
-                        {
-                            grad += F.m[j]/F.rho[j]*((a & F.r[j]) - (a & F.r[i]))
-                               *s.kernel->dWdr(r)/r*d;
-                        }
-                    }
-                );
+                const vector grad = linearGradient(s, i, a);
                 errGrad = max(errGrad, mag(grad - aExpected)/mag(aExpected));
             }
             INFO(nInterior << " interior particles, max |moment - I| "
