@@ -6,7 +6,6 @@ of PYTHONPATH)."""
 import os
 import runpy
 import sys
-import traceback
 
 sys.path.insert(0, os.environ["SPHFOAM_PARAVIEW_SITE"])
 # etc/pvpython passes "--" so that pvpython keeps its hands off the
@@ -17,21 +16,4 @@ if args and args[0] == "--":
 script = args[0]
 sys.argv = args
 sys.path.insert(0, os.path.dirname(os.path.abspath(script)))
-# ParaView's teardown at interpreter exit now and then aborts (SIGABRT)
-# after the script has finished and printed everything; leave without it,
-# with the script's own status
-status = 0
-try:
-    runpy.run_path(script, run_name="__main__")
-except SystemExit as e:
-    if isinstance(e.code, int):
-        status = e.code
-    elif e.code is not None:
-        print(e.code, file=sys.stderr)
-        status = 1
-except BaseException:
-    traceback.print_exc()
-    status = 1
-sys.stdout.flush()
-sys.stderr.flush()
-os._exit(status)
+runpy.run_path(script, run_name="__main__")
