@@ -103,15 +103,15 @@ def main(argv):
         # Walls in front would hide the water: faint, the water drawn
         # through them
         walls.Opacity = 0.3
+        # The camera follows the tank, not the water: placed once
+        view3D(view, bounds, gravity(case))
     fluid.SetScalarBarVisibility(view, True)
 
     for t in a.times:
         view.ViewTime = t
         reader.UpdatePipeline(t)
         fluid.RescaleTransferFunctionToDataRange(False, True)
-        if threeD:
-            view3D(view, bounds, gravity(case))
-        else:
+        if not threeD:
             ResetCamera(view)
         path = os.path.join(a.out, "particles_%s_%g.png" % (a.field, t))
         SaveScreenshot(path, view, ImageResolution=[1200, 600])
