@@ -32,11 +32,30 @@ constexpr scalar pairTolerance =
     100*std::numeric_limits<pairScalar>::epsilon() > 1e-12
   ? 100*std::numeric_limits<pairScalar>::epsilon() : 1e-12;
 
-//- Settings as constant/sphProperties would give them
+//- The source paper's plain scheme written out (README, "The physics"):
+//  the answers the tests compute by hand are that scheme's, so they do not
+//  move with the project's defaults; a test's own entries come after it
+//  and replace it
+const string paperScheme
+(
+    "densityDiffusion none; boundary dbc; densityFilter shepard; "
+    "densityFilterSteps 30; kernelGradientCorrection off; "
+    "shiftingCoefficient 0; timeScheme verlet; viscosity artificial; "
+    "alpha 0.05; "
+);
+
+//- A dictionary read from its text
+inline dictionary parse(const string& text)
+{
+    IStringStream is(text);
+    return dictionary(is);
+}
+
+//- Settings as constant/sphProperties would give them: the paper's scheme
+//  and then the given entries
 inline dictionary settings(const string& entries)
 {
-    IStringStream is(entries);
-    return dictionary(is);
+    return parse(paperScheme + entries);
 }
 
 //- n^nDims fluid particles of spacing dx from the origin (z = 0 in 2D),

@@ -363,7 +363,7 @@ TEST_CASE("mDBC wall particles mirror the fluid's normal velocity", "[boundary]"
 
 TEST_CASE("the SPS stress of a uniform flow is zero and of a shear flow the Smagorinsky value", "[viscosity]")
 {
-    const dictionary transport(sphTest::settings("nu 1e-6;"));
+    const dictionary transport(sphTest::parse("nu 1e-6;"));
     const dictionary dict
     (
         sphTest::settings("dx 0.01; viscosity laminar; sps on;")
@@ -544,7 +544,7 @@ TEST_CASE("the symplectic scheme converges at second order", "[time]")
 
 TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[threads]")
 {
-    const dictionary transport(sphTest::settings("nu 1e-6;"));
+    const dictionary transport(sphTest::parse("nu 1e-6;"));
     label combinations = 0;
     for (const word kernel : {"wendlandC2", "cubicSpline"})
     for (const word momentum : {"symmetric", "asymmetric"})

@@ -17,6 +17,6 @@ Foam::densityFilterModel::names
 
 Foam::densityFilterModel::densityFilterModel(const sphSettings& settings)
 :
-    type(settings.getEnum(names, "densityFilter", model::shepard)),
+    type(settings.getEnum(names, "densityFilter", model::none)),
     steps(settings.getLabel("densityFilterSteps", 30, 1, 1000000))
 {}

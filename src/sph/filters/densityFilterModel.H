@@ -10,8 +10,9 @@ Description
     Periodic reinitialisation of the fluid densities (docs/method.md,
     section 10), entry `densityFilter` every `densityFilterSteps` steps
     (default 30):
-        none
-        shepard: rho_i = sum_j m_j W_ij / sum_j V_j W_ij (zeroth order)
+        none:    the default (density diffusion does the filter's work)
+        shepard: rho_i = sum_j m_j W_ij / sum_j V_j W_ij (zeroth order; the
+                 source paper's scheme)
         mls:     moving least squares (Colagrossi & Landrini 2003): the
                  first-order kernel sum, exact for linear density fields
 

@@ -20,6 +20,6 @@ Foam::densityDiffusionModel::densityDiffusionModel
     const sphSettings& settings
 )
 :
-    type(settings.getEnum(names, "densityDiffusion", model::none)),
+    type(settings.getEnum(names, "densityDiffusion", model::fourtakas)),
     delta(settings.getScalar("delta", 0.1, 0, 1))
 {}

@@ -10,11 +10,11 @@ Description
     A diffusive term in the continuity equation against the pressure noise
     of WCSPH (docs/method.md, section 3a), entry `densityDiffusion` with
     coefficient `delta` (default 0.1):
-        none
+        none:      the source paper's scheme
         molteni:   Molteni & Colagrossi (2009)
         fourtakas: Fourtakas et al. (2019): the hydrostatic part of the
                    density difference is subtracted, so that still water
-                   stays still
+                   stays still (the default)
 
     Between fluid particles i and j (r_ji = r_j - r_i):
         D_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji)

@@ -18,5 +18,5 @@ Foam::kernelCorrectionModel::names
 
 Foam::kernelCorrectionModel::kernelCorrectionModel(const sphSettings& settings)
 :
-    type(settings.getEnum(names, "kernelGradientCorrection", mode::off))
+    type(settings.getEnum(names, "kernelGradientCorrection", mode::lattice))
 {}

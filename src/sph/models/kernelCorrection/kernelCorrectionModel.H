@@ -11,7 +11,8 @@ Description
     (docs/method.md, section 5a): on and interior correct each particle's
     gradient by its own matrix (sphKernelGradientCorrection.H); lattice
     divides the kernel's gradient once by its sum over the seeding lattice
-    (sphKernel::latticeGradientSum), the same for every pair.
+    (sphKernel::latticeGradientSum), the same for every pair (the default;
+    off is the source paper's scheme).
 
 SourceFiles
     kernelCorrectionModel.C

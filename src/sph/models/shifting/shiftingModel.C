@@ -8,7 +8,7 @@
 
 Foam::shiftingModel::shiftingModel(const sphSettings& settings)
 :
-    coefficient(settings.getScalar("shiftingCoefficient", 0, 0, 10)),
+    coefficient(settings.getScalar("shiftingCoefficient", 2, 0, 10)),
     surfaceRatio(settings.getScalar("shiftingSurfaceRatio", 0.75, 0, 1, true)),
     nearWalls(settings.getOnOff("shiftingNearWalls", true))
 {}

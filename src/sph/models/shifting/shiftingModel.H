@@ -8,8 +8,8 @@ Class
 
 Description
     Particle shifting (docs/method.md, section 8a): entries
-    `shiftingCoefficient A;` (0, the default, switches it off; 2 is
-    DualSPHysics' ShiftCoef -2) and `shiftingSurfaceRatio f;` (a particle
+    `shiftingCoefficient A;` (default 2, DualSPHysics' ShiftCoef -2; 0
+    switches it off, as in the source paper's scheme) and `shiftingSurfaceRatio f;` (a particle
     whose div r is below f times the number of dimensions is at the free
     surface and is not shifted), `shiftingNearWalls on | off;` (off: a
     fluid particle with a boundary particle within its support is not
