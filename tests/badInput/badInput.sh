@@ -119,9 +119,11 @@ else
         "the first run failed: $(tail -n 3 "$c/log.sphFoam")"
 fi
 
-# An unstable run: the density leaves the allowed band at the impact. It
-# stops with the time and particle, and writes nothing of that state.
+# An unstable run: the density leaves the allowed band at the impact (with
+# the paper's scheme, whose impact pressure is the noisiest). It stops with
+# the time and particle, and writes nothing of that state.
 c="$(prepareCase "$tutorials/damBreak" badInput_unstable)" || exit 1
+cat "$SPHFOAM_PROJECT_DIR/etc/caseDicts/paperScheme" >> "$c/$props"
 setEntry "$c" "$props" dx 0.005
 setEntry "$c" "$props" densityRange "(0.98 1.02)"
 setEntry "$c" system/controlDict writeInterval 0.025

@@ -113,7 +113,7 @@ do
     continueTo "$halfway" 2
     same "$entries: 2 ranks restarted equal serial" "$one" "$halfway" $endTime
 done <<EOF2
-densityDiffusion fourtakas; densityFilter none; wallViscosityFactor 0; shiftingCoefficient 2; kernelGradientCorrection lattice;
+densityDiffusion none; densityFilter shepard; kernelGradientCorrection off; shiftingCoefficient 0; wallViscosityFactor 0;
 boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls; shiftingCoefficient 1; shiftingNearWalls off;
 kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc; wallViscosityFactor 0.5;
 EOF2

@@ -9,14 +9,15 @@
 # rho g (H - y) from t = 0.5 s on; no gap between the water and the walls
 # larger than dx/2; the kinetic energy decays. The same with the
 # lattice-normalised gradient (kernelGradientCorrection lattice), without
-# the filter, with mdbc and with dynamic boundaries and shifting.
+# the filter, with mdbc, and with dynamic boundaries and shifting (the
+# project's defaults, written out).
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
 plan 15
 
 # The case's own models, then the cheaper ones that also keep water at
 # rest: the lattice-normalised gradient instead of the interior
 # correction, without the filter, with modified or with dynamic
-# boundaries (and shifting)
+# boundaries and shifting (the defaults)
 while read -r name entries <&3
 do
     case="$(prepareCase "$SPHFOAM_PROJECT_DIR/tests/cases/stillWater" \
@@ -44,6 +45,6 @@ do
         --label "$label"
 done 3<<'CASES'
 stillWater
-stillWaterLatticeMdbc densityDiffusion fourtakas; boundary mdbc; densityFilter none; kernelGradientCorrection lattice
+stillWaterLatticeMdbc densityDiffusion fourtakas; boundary mdbc; densityFilter none; kernelGradientCorrection lattice; shiftingCoefficient 0
 stillWaterLatticeShift densityDiffusion fourtakas; boundary dbc; densityFilter none; kernelGradientCorrection lattice; shiftingCoefficient 2
 CASES

@@ -223,7 +223,7 @@ do
             "seeded '$seeded', last '$last'"
     fi
 done <<'OPTIONS'
-densityDiffusion fourtakas; densityFilter none; wallViscosityFactor 0; shiftingCoefficient 2; kernelGradientCorrection lattice
+densityDiffusion none; densityFilter shepard; kernelGradientCorrection off; shiftingCoefficient 0; wallViscosityFactor 0
 boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls; shiftingCoefficient 1; shiftingNearWalls off
 kernel cubicSpline; viscosity laminar; sps on; densityDiffusion molteni; kernelGradientCorrection on; boundary mdbc; wallViscosityFactor 0.5
 OPTIONS
