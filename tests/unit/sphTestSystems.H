@@ -15,6 +15,8 @@ Description
 
 #include "sphSystem.H"
 #include "IStringStream.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 #include "Random.H"
 #include "sphPairArrays.H"
 #include <limits>
@@ -32,18 +34,6 @@ constexpr scalar pairTolerance =
     100*std::numeric_limits<pairScalar>::epsilon() > 1e-12
   ? 100*std::numeric_limits<pairScalar>::epsilon() : 1e-12;
 
-//- The source paper's plain scheme written out (README, "The physics"):
-//  the answers the tests compute by hand are that scheme's, so they do not
-//  move with the project's defaults; a test's own entries come after it
-//  and replace it
-const string paperScheme
-(
-    "densityDiffusion none; boundary dbc; densityFilter shepard; "
-    "densityFilterSteps 30; kernelGradientCorrection off; "
-    "shiftingCoefficient 0; timeScheme verlet; viscosity artificial; "
-    "alpha 0.05; "
-);
-
 //- A dictionary read from its text
 inline dictionary parse(const string& text)
 {
@@ -51,11 +41,27 @@ inline dictionary parse(const string& text)
     return dictionary(is);
 }
 
-//- Settings as constant/sphProperties would give them: the paper's scheme
-//  and then the given entries
+//- Settings as constant/sphProperties would give them: the source paper's
+//  plain scheme (the project's etc/caseDicts/paperScheme, README "The
+//  physics"), whose answers the tests compute by hand, so that they do not
+//  move with the project's defaults; then the given entries, which replace
+//  the scheme's
 inline dictionary settings(const string& entries)
 {
-    return parse(paperScheme + entries);
+    const fileName scheme
+    (
+        getEnv("SPHFOAM_PROJECT_DIR")/"etc"/"caseDicts"/"paperScheme"
+    );
+    IFstream is(scheme);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot read " << scheme << " (source etc/bashrc first)"
+            << exit(FatalError);
+    }
+    dictionary dict(is);
+    dict.merge(parse(entries));
+    return dict;
 }
 
 //- n^nDims fluid particles of spacing dx from the origin (z = 0 in 2D),
