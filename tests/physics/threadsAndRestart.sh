@@ -10,7 +10,7 @@
 # on 2 threads restarted half-way writes what a 1-thread uninterrupted run
 # writes.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 28
+plan 29
 
 endTime=0.1
 halfTime=0.05
@@ -31,6 +31,23 @@ sameResults()
             uniform/sphState)
 }
 
+# allKept NAME CASE: mass exact, i.e. every seeded particle (each of fixed
+# mass) still there at the end of the run in CASE
+allKept()
+{
+    local seeded last
+    seeded="$(sed -n 's/^ *fluid particles \([0-9]*\),.*/\1/p' \
+        "$2/log.sphFoam" | head -n 1)"
+    last="$(grep "particles = " "$2/log.sphFoam" | tail -n 1)"
+    if [ -n "$seeded" ] && [[ "$last" == *"particles = $seeded (lost 0)"* ]]
+    then
+        pass "$1: all $seeded particles kept, mass exact"
+    else
+        fail "$1: all particles kept, mass exact" \
+            "seeded '$seeded', last '$last'"
+    fi
+}
+
 one="$(makeCase threads1 $endTime)" || exit 1
 two="$(makeCase threads2 $endTime)" || exit 1
 # A wall probe on the floor under the water reads the force on the wall
@@ -44,6 +61,7 @@ OMP_NUM_THREADS=1 check "1-thread run" runSolver "$one"
 OMP_NUM_THREADS=2 check "2-thread run" runSolver "$two"
 check "2-thread run uses 2 threads" grep -q "threads *2" "$two/log.sphFoam"
 sameResults "1 and 2 threads give identical files" "$one" "$two" $endTime
+allKept "the defaults" "$one"
 floor="$(awk '!/^#/ { v = $2 } END { print v }' \
     "$one/postProcessing/sensorsSPH/0/p" 2> /dev/null)"
 if diff -rq "$one/postProcessing" "$two/postProcessing" > /dev/null \
@@ -211,17 +229,7 @@ do
     OMP_NUM_THREADS=2 runSolver "$half" < /dev/null
     sameResults "$entries: 2 threads restarted equal 1 thread uninterrupted" \
         "$full" "$half" $endTime
-    # Mass exact: every seeded particle (each of fixed mass) still there
-    seeded="$(sed -n 's/^ *fluid particles \([0-9]*\),.*/\1/p' \
-        "$full/log.sphFoam" | head -n 1)"
-    last="$(grep "particles = " "$full/log.sphFoam" | tail -n 1)"
-    if [ -n "$seeded" ] && [[ "$last" == *"particles = $seeded (lost 0)"* ]]
-    then
-        pass "$entries: all $seeded particles kept, mass exact"
-    else
-        fail "$entries: all particles kept, mass exact" \
-            "seeded '$seeded', last '$last'"
-    fi
+    allKept "$entries" "$full"
 done <<'OPTIONS'
 densityDiffusion none; densityFilter shepard; kernelGradientCorrection off; shiftingCoefficient 0; wallViscosityFactor 0
 boundary mdbc; timeScheme symplectic; kernelGradientCorrection interior; densityFilter mls; shiftingCoefficient 1; shiftingNearWalls off
