@@ -4,17 +4,23 @@
   SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 \*---------------------------------------------------------------------------*/
 // The cell-linked list finds exactly the neighbours a brute-force search
-// finds, on random particle sets in 2D and 3D.
+// finds, on random particle sets in 2D and 3D, with cells of the support's
+// size and with the pair loop's narrow cells in x; the ranges cut to the
+// support's extent keep every neighbour and hold fewer candidates.
 #include <catch2/catch.hpp>
 #include "cellLinkedList.H"
 #include "Random.H"
+#include <map>
 #include <set>
 
 using namespace Foam;
 
 TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
 {
+    // Candidates of the support-size cells' ranges, by dimension
+    std::map<label, label> wideCandidates;
     for (const label nDims : {2, 3})
+    for (const label xDivisions : {1, 4})
     {
         Random rnd(17 + nDims);
         const label n = 3000;
@@ -36,7 +42,7 @@ TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
         }
         const pointField original(p.r);
 
-        cellLinkedList cells(boundBox(lo, hi), support);
+        cellLinkedList cells(boundBox(lo, hi), support, xDivisions);
         cells.build(p);
 
         // Sorted by cell, by id within a cell, and still the same particles
@@ -64,11 +70,12 @@ TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
         }
 
         label pairs = 0;
+        label candidates = 0, candidatesNear = 0;
         for (label i = 0; i < n; ++i)
         {
             REQUIRE(p.r[i] == original[p.id[i]]);
 
-            std::set<label> fromCells, brute;
+            std::set<label> fromCells, brute, near;
             cells.forNeighbours
             (
                 p.cell[i],
@@ -87,15 +94,55 @@ TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
                     brute.insert(p.id[j]);
                 }
             }
+            cells.forNeighbourRanges
+            (
+                p.cell[i],
+                [&](const label jBegin, const label jEnd)
+                {
+                    candidates += jEnd - jBegin;
+                }
+            );
+            cells.forNeighbourRangesNear
+            (
+                p.cell[i], p.r[i], support,
+                [&](const label jBegin, const label jEnd)
+                {
+                    candidatesNear += jEnd - jBegin;
+                    for (label j = jBegin; j < jEnd; ++j)
+                    {
+                        if (j != i && mag(p.r[i] - p.r[j]) < support)
+                        {
+                            near.insert(p.id[j]);
+                        }
+                    }
+                }
+            );
             pairs += brute.size();
-            if (fromCells != brute)
+            if (fromCells != brute || near != brute)
             {
                 FAIL("particle " << p.id[i] << " in " << nDims
-                    << "D: cell list finds " << fromCells.size()
-                    << " neighbours, brute force " << brute.size());
+                    << "D, " << xDivisions << " cells per support in x:"
+                    << " cell list finds " << fromCells.size()
+                    << " neighbours, its cut ranges " << near.size()
+                    << ", brute force " << brute.size());
             }
         }
-        INFO(nDims << "D: " << pairs << " neighbour pairs");
+        INFO(nDims << "D, " << xDivisions << " cells per support in x: "
+            << pairs << " neighbour pairs, " << candidates << " candidates, "
+            << candidatesNear << " in the cut ranges");
         CHECK(pairs > 10*n);
+        CHECK(candidatesNear <= candidates);
+        if (xDivisions == 1)
+        {
+            wideCandidates[nDims] = candidates;
+        }
+        else
+        {
+            // The narrow cells' cut ranges against the ranges of cells of
+            // the support's size (the pair loop before): about 0.65 of
+            // them in 2D and 0.54 in 3D for uniformly spread particles
+            const scalar most = nDims == 2 ? 0.75 : 0.62;
+            CHECK(candidatesNear < most*wideCandidates[nDims]);
+        }
     }
 }

@@ -304,6 +304,9 @@ void fluidRates
     const scalar h = s.h;
     const pairScalar supp2T = sqr(2*h);
     const pairScalar tiny2T = 1e-18*h*h;
+    // The ranges of neighbours reach a little past the support, so that
+    // no pair the single-precision test finds inside it is left out
+    const scalar reach = 2*h*(1 + 1e-4);
     const scalar eps = s.models.xsphEpsilon;
     const scalar shiftFactor = s.models.shifting.coefficient*h;
     const scalar surfaceDivR = s.models.shifting.surfaceRatio*s.nDims;
@@ -378,10 +381,23 @@ void fluidRates
         }
         laneSums<L> S;
 
+        // 3D: the rows cut to the support's extent (sphSystem::
+        // pairCellsPerSupport); 2D: whole rows, which measured faster there
         const label celli = F.cell[i];
-        forBlocksAround<L>
+        const auto forBlocks = [&](const cellLinkedList& cells, auto&& visit)
+        {
+            if constexpr (Dims == 3)
+            {
+                forBlocksAround<L>(cells, celli, F.r[i], reach, visit);
+            }
+            else
+            {
+                forBlocksAround<L>(cells, celli, visit);
+            }
+        };
+        forBlocks
         (
-            s.fluidCells, celli,
+            s.fluidCells,
             [&](const label j0, const label jEnd)
             {
                 addBlock<Kernel, Pressure, Xsph, Corrected, true, Dims, Shift>
@@ -390,9 +406,9 @@ void fluidRates
                 );
             }
         );
-        forBlocksAround<L>
+        forBlocks
         (
-            s.boundaryCells, celli,
+            s.boundaryCells,
             [&](const label j0, const label jEnd)
             {
                 addBlock<Kernel, Pressure, Xsph, Corrected, false, Dims, Shift>

@@ -11,11 +11,15 @@
 Foam::cellLinkedList::cellLinkedList
 (
     const boundBox& box,
-    const scalar cellSize
+    const scalar cellSize,
+    const label xDivisions
 )
 :
     origin_(box.min()),
     cellSize_(cellSize),
+    xDivisions_(xDivisions),
+    cellSizeX_(cellSize/xDivisions),
+    invCellSizeX_(1/cellSizeX_),
     n_(1, 1, 1),
     nCells_(1),
     cellStart_()
@@ -23,7 +27,8 @@ Foam::cellLinkedList::cellLinkedList
     for (direction d = 0; d < vector::nComponents; ++d)
     {
         const scalar span = box.max()[d] - box.min()[d];
-        n_[d] = max(label(1), label(std::ceil(span/cellSize_)));
+        const scalar size = d == vector::X ? cellSizeX_ : cellSize_;
+        n_[d] = max(label(1), label(std::ceil(span/size)));
     }
     nCells_ = n_.x()*n_.y()*n_.z();
     cellStart_.setSize(nCells_ + 1, 0);

@@ -7,14 +7,21 @@ Class
     Foam::cellLinkedList
 
 Description
-    Cell-linked list for the neighbour search: a uniform grid of cells no
-    smaller than the kernel support over a fixed box. build() sorts the
-    particles by cell (counting sort, x fastest), and by id within a cell,
-    so that the particles of a row of three neighbouring cells are
-    contiguous, and the neighbours of a particle are visited as 3 (2D) or
-    9 (3D) contiguous ranges. The visiting order depends only on the
+    Cell-linked list for the neighbour search: a uniform grid over a fixed
+    box, its cells no smaller than the kernel support in y and z and a
+    given fraction of it in x (xDivisions cells per support). build() sorts
+    the particles by cell (counting sort, x fastest), and by id within a
+    cell, so that the particles of a row of cells along x are contiguous,
+    and the neighbours of a particle are visited as 3 (2D) or 9 (3D)
+    contiguous ranges, one per row. The visiting order depends only on the
     positions and ids, so sums do not depend on the number of threads or
     ranks, nor on the history.
+
+    Narrow cells in x let a row's range be cut to the support's x-extent
+    at that row's distance from the particle (forNeighbourRangesNear):
+    with 4 divisions a 2D particle's ranges hold about 47 candidates
+    instead of 72 for its 25 neighbours, a 3D particle's 330 instead of
+    605, with no sort by x (which would reorder the particles every step).
 
 SourceFiles
     cellLinkedList.C
@@ -37,6 +44,9 @@ class cellLinkedList
 
         point origin_;
         scalar cellSize_;
+        label xDivisions_;
+        scalar cellSizeX_;
+        scalar invCellSizeX_;
         labelVector n_;
         label nCells_;
 
@@ -47,9 +57,15 @@ public:
 
     // Constructors
 
-        //- Grid over box with cells of at least cellSize; a direction
-        //  whose span is zero (the empty direction of a 2D case) has one cell
-        cellLinkedList(const boundBox& box, const scalar cellSize);
+        //- Grid over box with cells of at least cellSize in y and z and
+        //  of cellSize/xDivisions in x; a direction whose span is zero (the
+        //  empty direction of a 2D case) has one cell
+        cellLinkedList
+        (
+            const boundBox& box,
+            const scalar cellSize,
+            const label xDivisions = 1
+        );
 
 
     // Member Functions
@@ -61,7 +77,7 @@ public:
         //- Cell holding p (p must be inside)
         inline label cellIndex(const point& p) const
         {
-            label ix = label((p.x() - origin_.x())/cellSize_);
+            label ix = label((p.x() - origin_.x())/cellSizeX_);
             label iy = label((p.y() - origin_.y())/cellSize_);
             label iz = label((p.z() - origin_.z())/cellSize_);
             ix = ix < 0 ? 0 : (ix >= n_.x() ? n_.x() - 1 : ix);
@@ -74,8 +90,9 @@ public:
         //  reordered unless sort is false (then they must already be sorted)
         void build(sphParticles& particles, const bool sort = true);
 
-        //- Visit the particles of the cells around celli as contiguous
-        //  index ranges, visit(jBegin, jEnd): one per row of cells
+        //- Visit the particles of the cells around celli (within one
+        //  support) as contiguous index ranges, visit(jBegin, jEnd): one
+        //  per row of cells
         template<class Visitor>
         inline void forNeighbourRanges
         (
@@ -87,8 +104,8 @@ public:
             const label cx = celli % nx;
             const label cy = (celli/nx) % ny;
             const label cz = celli/(nx*ny);
-            const label x0 = cx > 0 ? cx - 1 : 0;
-            const label x1 = cx < nx - 1 ? cx + 1 : cx;
+            const label x0 = max(cx - xDivisions_, label(0));
+            const label x1 = min(cx + xDivisions_, nx - 1);
             const label y0 = cy > 0 ? cy - 1 : 0;
             const label y1 = cy < ny - 1 ? cy + 1 : cy;
             const label z0 = cz > 0 ? cz - 1 : 0;
@@ -98,6 +115,68 @@ public:
             {
                 for (label y = y0; y <= y1; ++y)
                 {
+                    const label row = nx*(y + ny*z);
+                    visit(start[row + x0], start[row + x1 + 1]);
+                }
+            }
+        }
+
+        //- As forNeighbourRanges for the point p in celli, each row's range
+        //  cut to the cells that the ball of radius reach around p reaches
+        //  at that row's distance from p; rows it does not reach are left
+        //  out. Every particle within reach of p is visited.
+        template<class Visitor>
+        inline void forNeighbourRangesNear
+        (
+            const label celli,
+            const point& p,
+            const scalar reach,
+            Visitor&& visit
+        ) const
+        {
+            const label nx = n_.x(), ny = n_.y(), nz = n_.z();
+            const label cy = (celli/nx) % ny;
+            const label cz = celli/(nx*ny);
+            const label y0 = cy > 0 ? cy - 1 : 0;
+            const label y1 = cy < ny - 1 ? cy + 1 : cy;
+            const label z0 = cz > 0 ? cz - 1 : 0;
+            const label z1 = cz < nz - 1 ? cz + 1 : cz;
+            // Distances from p to the rows below and above its own (a
+            // particle of row cy - 1 is at least dyBelow below p, whatever
+            // the clamping of either to the grid)
+            const scalar py = p.y() - origin_.y(), pz = p.z() - origin_.z();
+            const scalar dyBelow = max(py - cy*cellSize_, scalar(0));
+            const scalar dyAbove = max((cy + 1)*cellSize_ - py, scalar(0));
+            const scalar dzBelow = max(pz - cz*cellSize_, scalar(0));
+            const scalar dzAbove = max((cz + 1)*cellSize_ - pz, scalar(0));
+            // Cells of x by a product and truncation, cheaper than a division
+            // and floor: a cell index the rounding moves by one at a cell's
+            // edge is inside the margin of reach (a little over the
+            // support); a negative x is clamped to cell 0 either way
+            const scalar px = (p.x() - origin_.x())*invCellSizeX_;
+            const scalar reachX = reach*invCellSizeX_;
+            const scalar reach2 = reach*reach;
+            const label* __restrict__ start = cellStart_.cdata();
+            for (label z = z0; z <= z1; ++z)
+            {
+                const scalar dz = z < cz ? dzBelow : (z > cz ? dzAbove : 0);
+                for (label y = y0; y <= y1; ++y)
+                {
+                    const scalar dy =
+                        y < cy ? dyBelow : (y > cy ? dyAbove : 0);
+                    const scalar ext2 = reach2 - dy*dy - dz*dz;
+                    if (ext2 < 0)
+                    {
+                        continue;
+                    }
+                    const scalar ext = dy == 0 && dz == 0
+                      ? reachX : std::sqrt(ext2)*invCellSizeX_;
+                    const label x0 = max(label(px - ext), label(0));
+                    const label x1 = min(label(px + ext), nx - 1);
+                    if (x0 > x1)
+                    {
+                        continue;
+                    }
                     const label row = nx*(y + ny*z);
                     visit(start[row + x0], start[row + x1 + 1]);
                 }

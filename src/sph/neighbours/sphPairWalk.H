@@ -14,7 +14,10 @@ Description
     forBlocksAround(cells, celli, visit): the same neighbours in blocks of
     Lanes consecutive indices, visit(j0, jEnd) for the block j0 to
     j0 + Lanes - 1 of a range that ends before jEnd (the vectorised pair
-    loop tests the support and jEnd per lane).
+    loop tests the support and jEnd per lane). forBlocksAround(cells,
+    celli, x, reach, visit): the same with each row's range cut to the
+    support's x-extent at that row (cellLinkedList::forNeighbourRangesNear),
+    so that fewer lanes fall outside the support.
 
 \*---------------------------------------------------------------------------*/
 
@@ -37,22 +40,28 @@ inline void forPairsWithin
     Visitor&& visit
 )
 {
-    cells.forNeighbours
+    // Only rows' parts that the support reaches (a little beyond it): the
+    // same particles in the same order as the whole rows give
+    cells.forNeighbourRangesNear
     (
-        celli,
-        [&](const label j)
+        celli, x, std::sqrt(supp2)*(1 + 1e-6),
+        [&](const label jBegin, const label jEnd)
         {
-            const vector d = x - r[j];
-            const scalar r2 = magSqr(d);
-            if (r2 < supp2)
+            for (label j = jBegin; j < jEnd; ++j)
             {
-                visit(j, d, r2);
+                const vector d = x - r[j];
+                const scalar r2 = magSqr(d);
+                if (r2 < supp2)
+                {
+                    visit(j, d, r2);
+                }
             }
         }
     );
 }
 
 
+//- The blocks of the whole rows of cells around celli
 template<Foam::label Lanes, class Visitor>
 inline void forBlocksAround
 (
@@ -64,6 +73,31 @@ inline void forBlocksAround
     cells.forNeighbourRanges
     (
         celli,
+        [&](const label jBegin, const label jEnd)
+        {
+            for (label j0 = jBegin; j0 < jEnd; j0 += Lanes)
+            {
+                visit(j0, jEnd);
+            }
+        }
+    );
+}
+
+
+//- The blocks of the rows' parts within reach of x
+template<Foam::label Lanes, class Visitor>
+inline void forBlocksAround
+(
+    const cellLinkedList& cells,
+    const label celli,
+    const point& x,
+    const scalar reach,
+    Visitor&& visit
+)
+{
+    cells.forNeighbourRangesNear
+    (
+        celli, x, reach,
         [&](const label jBegin, const label jEnd)
         {
             for (label j0 = jBegin; j0 < jEnd; j0 += Lanes)

@@ -67,8 +67,8 @@ Foam::sphSystem::sphSystem
     ),
     fluid(std::move(fluidParticles)),
     boundary(std::move(boundaryParticles)),
-    fluidCells(gridBox, kernel->support()),
-    boundaryCells(gridBox, kernel->support()),
+    fluidCells(gridBox, kernel->support(), pairCellsPerSupport(nDims)),
+    boundaryCells(gridBox, kernel->support(), pairCellsPerSupport(nDims)),
     decomposition(decomp)
 {
     if

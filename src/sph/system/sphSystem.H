@@ -55,6 +55,17 @@ public:
         sphParticles fluid;
         sphParticles boundary;
 
+        //- Cells per kernel support along x of the pair loop's cell lists,
+        //  by dimension: in 3D 4, with the rows cut to the support's
+        //  extent (cellLinkedList), near half the candidates per fluid
+        //  particle and a quarter less time per step; in 2D 1, whole rows
+        //  (4 with cut rows measured 5-10 % slower there: the work per row
+        //  outweighs a third fewer candidates)
+        static label pairCellsPerSupport(const label nDims)
+        {
+            return nDims == 3 ? 4 : 1;
+        }
+
         //- Cell lists of fluid and boundary particles (same grid)
         cellLinkedList fluidCells;
         cellLinkedList boundaryCells;
