@@ -48,7 +48,7 @@ check "the 3D run's sensors on the middle plane, z = 0.075 m" \
 summary="$case/comparison/summary.csv"
 count()
 {
-    grep -c "^$1,[0-9]*,$2," "$summary" 2> /dev/null
+    summaryRows "$summary" "$@"
 }
 if [ "$(count sensors rms_sv)" = 4 ] && [ "$(count gauges rms_sv)" = 4 ] \
     && [ "$(count sensors rms_s2v)" = 4 ] && [ "$(count gauges rms_s2v)" = 4 ]

@@ -28,10 +28,9 @@ else
         "$(tail -n 5 "$case"/log.* "$case"/sph/log.* 2>/dev/null | tail -n 8)"
 fi
 
-summary="$case/comparison/summary.csv"
 count()
 {
-    grep -c "^$1,[0-9]*,rms_sv," "$summary" 2> /dev/null
+    summaryRows "$case/comparison/summary.csv" "$1" rms_sv
 }
 if [ "$(count gauges)" = 4 ] && [ "$(count sensors)" = 8 ] \
     && [ "$(count front)" = 1 ] && [ "$(count volume)" = 1 ]
