@@ -5,11 +5,13 @@ over grey walls, a colour bar on the right): each picture has that size,
 shows the walls' grey, and shows coloured particles in its left half, away
 from the colour bar. Prints one PASS/FAIL line per picture.
 
-    checkRender.py [--3d] PICTURE...
+    checkRender.py [--3d] [--vof] PICTURE...
 
 --3d: a 3D case's picture, whose walls are faint (not the walls' grey):
 coloured particles left of the colour bar, over at least a tenth of the
-picture's height."""
+picture's height. --vof: a picture made with sphRender -vof, which also
+shows the VOF surface in green (a colour the particles' cool-to-warm map
+does not have) over at least a tenth of the picture's width."""
 import os
 import sys
 
@@ -23,7 +25,8 @@ def report(name, ok, why):
 
 
 threeD = "--3d" in sys.argv[1:]
-for path in [a for a in sys.argv[1:] if a != "--3d"]:
+vof = "--vof" in sys.argv[1:]
+for path in [a for a in sys.argv[1:] if a not in ("--3d", "--vof")]:
     name = "sphRender picture %s" % os.path.basename(path)
     if not os.path.isfile(path):
         report(name, False, "no file %s" % path)
@@ -34,6 +37,15 @@ for path in [a for a in sys.argv[1:] if a != "--3d"]:
     w, h, _ = r.GetOutput().GetDimensions()
     rgb = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3]
     rgb = rgb.reshape(h, w, 3).astype(int)
+    if vof:
+        green = (rgb[:, :, 1] > rgb[:, :, 0] + 40) \
+            & (rgb[:, :, 1] > rgb[:, :, 2] + 20)
+        columns = np.nonzero(green.any(axis=0))[0]
+        wide = columns.max() - columns.min() + 1 if columns.size else 0
+        report("%s: the VOF surface in green (%d pixels over %d columns)"
+               % (name, green.sum(), wide),
+               green.sum() > 500 and wide > w/10,
+               "%d green pixels over %d columns" % (green.sum(), wide))
     if threeD:
         # Coloured: the channels differ by more than 60 (the background
         # differs by 28), left of the colour bar

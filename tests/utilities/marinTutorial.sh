@@ -9,9 +9,11 @@
 # gauges, the eight sensors, the front and the volume of both solvers; the
 # SPH run seeds no fluid in the obstacle and loses none in it; interFoam's
 # mesh has the obstacle as a wall patch; the VOF front is found over both
-# ranks from the start. Allclean removes what Allrun made.
+# ranks from the start; sphRender -vof draws the particles over the VOF
+# surface in 3D, and refuses a VOF case that is not a case. Allclean
+# removes what Allrun made.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 8
+plan 12
 
 case="$testRunDir/marinCoarse"
 rm -rf "$case" "$case.ran"
@@ -67,6 +69,25 @@ then
     pass "VOF front on 2 ranks from the first sample ($first m along -x)"
 else
     fail "VOF front on 2 ranks from the first sample" "first value '$first'"
+fi
+
+# The run ends before Allrun's picture times: a picture at its last write
+if (cd "$case" && sphRender -case sph -vof . -out comparison 0.25 \
+    > log.sphRender 2>&1)
+then
+    pass "sphRender -case sph -vof . runs"
+    runChecker "sphRender -vof picture" "$testLib/checkRender.py" --3d --vof \
+        "$case/comparison/particlesOverVOF_p_0.25.png"
+else
+    fail "sphRender -case sph -vof . runs" "$(tail -n 3 "$case/log.sphRender")"
+fi
+if (cd "$case" && sphRender -case sph -vof sph/constant -out comparison 0.25 \
+    > log.sphRenderBad 2>&1)
+then
+    fail "sphRender -vof DIR refuses a DIR that is not a case" "it ran"
+else
+    check "sphRender -vof DIR refuses a DIR that is not a case, naming it" \
+        grep -q "sph/constant is not an OpenFOAM case" "$case/log.sphRenderBad"
 fi
 
 cp -r "$case" "$case.ran"

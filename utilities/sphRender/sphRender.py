@@ -8,7 +8,13 @@ fluid particles by pressure and saves a PNG per time. A 2D case is seen
 square on; a 3D case from above and aside (gravity, constant/g, points
 down the picture), through faint walls.
 
-    sphRender [-case DIR] [-out DIR] [-field p] TIME [TIME ...]
+With -vof DIR the water surface of the interFoam run in DIR, its
+alpha.water = 0.5 iso-surface (a line in a 2D case), is drawn in green
+under the particles, from that case's time nearest to each picture's (the
+two runs' times must lie within a hundredth of each other):
+particlesOverVOF_<field>_<time>.png instead of particles_<field>_<time>.png.
+
+    sphRender [-case DIR] [-vof DIR] [-out DIR] [-field p] TIME [TIME ...]
 """
 import argparse
 import os
@@ -16,8 +22,12 @@ import re
 import sys
 
 from paraview.simple import (
-    CreateRenderView, GetColorTransferFunction, LegacyVTKReader,
-    OpenFOAMReader, ResetCamera, SaveScreenshot, Show, ColorBy)
+    ColorBy, Contour, CreateRenderView, GetColorTransferFunction,
+    LegacyVTKReader, OpenFOAMReader, ResetCamera, SaveScreenshot, Show, Text)
+
+#: The VOF surface's colour (RGB) and its opacity in a 3D picture
+vofColour = [0.2, 0.8, 0.4]
+vofOpacity = 0.5
 
 
 def gravity(case):
@@ -54,20 +64,62 @@ def view3D(view, bounds, g):
     view.CameraViewAngle = 30
 
 
+def foamFile(case):
+    """The case's .foam file for ParaView's OpenFOAM reader (made if
+    missing; exits, naming it, if case is not an OpenFOAM case)."""
+    if not os.path.isfile(os.path.join(case, "system", "controlDict")):
+        sys.exit("sphRender: %s is not an OpenFOAM case (no"
+                 " system/controlDict)" % case)
+    foam = os.path.join(case, os.path.basename(case) + ".foam")
+    if not os.path.exists(foam):
+        open(foam, "w").close()
+    return foam
+
+
+def vofSurface(case, view, times):
+    """The alpha.water = 0.5 iso-surface of the interFoam run in case,
+    shown in view; returns the function giving the VOF time for a
+    picture's time (exits, naming the case, where none is near it)."""
+    reader = OpenFOAMReader(FileName=foamFile(case))
+    reader.MeshRegions = ["internalMesh"]
+    reader.CellArrays = ["alpha.water"]
+    have = list(reader.TimestepValues or [])
+    if "alpha.water" not in reader.CellArrays or not have:
+        sys.exit("sphRender: -vof %s: no alpha.water at any time" % case)
+
+    def vofTime(t):
+        nearest = min(have, key=lambda v: abs(v - t))
+        if abs(nearest - t) > 0.01:
+            sys.exit("sphRender: -vof %s has no time within 0.01 of %g"
+                     " (nearest %g)" % (case, t, nearest))
+        return nearest
+
+    for t in times:
+        vofTime(t)
+    reader.UpdatePipeline(vofTime(times[0]))
+    surface = Contour(Input=reader, ContourBy=["POINTS", "alpha.water"],
+                      Isosurfaces=[0.5])
+    shown = Show(surface, view)
+    ColorBy(shown, None)
+    shown.AmbientColor = shown.DiffuseColor = vofColour
+    # Lit from the camera, a surface seen at a grazing angle would be
+    # nearly black: half of its colour regardless of the light
+    shown.Ambient = 0.5
+    return reader, shown, vofTime
+
+
 def main(argv):
     ap = argparse.ArgumentParser(prog="sphRender", description=__doc__)
     ap.add_argument("-case", default=".")
+    ap.add_argument("-vof", default=None)
     ap.add_argument("-out", default="pictures")
     ap.add_argument("-field", default="p")
     ap.add_argument("times", type=float, nargs="+")
     a = ap.parse_args(argv)
     case = os.path.abspath(a.case)
-    foam = os.path.join(case, os.path.basename(case) + ".foam")
-    if not os.path.exists(foam):
-        open(foam, "w").close()
     os.makedirs(a.out, exist_ok=True)
 
-    reader = OpenFOAMReader(FileName=foam)
+    reader = OpenFOAMReader(FileName=foamFile(case))
     reader.MeshRegions = ["lagrangian/sphCloud"]
     reader.CellArrays = []
     if not reader.TimestepValues:
@@ -106,14 +158,35 @@ def main(argv):
         # The camera follows the tank, not the water: placed once
         view3D(view, bounds, gravity(case))
     fluid.SetScalarBarVisibility(view, True)
+    vof = None
+    if a.vof:
+        vofReader, vof, vofTime = vofSurface(
+            os.path.abspath(a.vof), view, a.times)
+        if threeD:
+            vof.Opacity = vofOpacity
+        else:
+            # Seen square on, the one-cell-thick surface is a line: its
+            # edges drawn wide, those on the near face in front of the
+            # particles
+            vof.SetRepresentationType("Wireframe")
+            vof.LineWidth = 3
+        legend = Text(Text="SPH particles coloured by %s; green: VOF"
+                      " alpha.water = 0.5" % a.field)
+        legendShown = Show(legend, view)
+        legendShown.FontSize = 14
+        legendShown.WindowLocation = "Upper Left Corner"
 
     for t in a.times:
         view.ViewTime = t
         reader.UpdatePipeline(t)
+        name = "particles"
+        if vof is not None:
+            vofReader.UpdatePipeline(vofTime(t))
+            name = "particlesOverVOF"
         fluid.RescaleTransferFunctionToDataRange(False, True)
         if not threeD:
             ResetCamera(view)
-        path = os.path.join(a.out, "particles_%s_%g.png" % (a.field, t))
+        path = os.path.join(a.out, "%s_%s_%g.png" % (name, a.field, t))
         SaveScreenshot(path, view, ImageResolution=[1200, 600])
         print("sphRender: %s" % path)
     del lut
