@@ -179,15 +179,18 @@ waitForWrite "$signalled" $halfTime
 kill -USR1 $pid 2> /dev/null
 wait $pid
 rc=$?
-stopped="$(grep "^Writing sphCloud at time" "$signalled/log.sphFoam" \
+# Kept: the continued run writes log.sphFoam again
+cp "$signalled/log.sphFoam" "$signalled/log.sphFoam.signalled"
+stopped="$(grep "^Writing sphCloud at time" "$signalled/log.sphFoam.signalled" \
     | tail -n 1 | sed 's/^Writing sphCloud at time \([^:]*\):.*/\1/')"
-if [ "$rc" -eq 0 ] && grep -qw "^End" "$signalled/log.sphFoam" \
+if [ "$rc" -eq 0 ] && grep -qw "^End" "$signalled/log.sphFoam.signalled" \
     && [ "$stopped" != "$halfTime" ] && [ "$stopped" != "$endTime" ]
 then
     pass "stopAtWriteNowSignal: written at time $stopped, status 0"
 else
     fail "stopAtWriteNowSignal: written at the signal, status 0" \
-        "status $rc, last write '$stopped'"
+        "status $rc, last write '$stopped'; its log ends: $(tail -n 12 \
+        "$signalled/log.sphFoam.signalled" | tr '\n' ' ')"
 fi
 setEntry "$signalled" system/controlDict startFrom latestTime
 setEntry "$signalled" system/controlDict endTime $endTime
