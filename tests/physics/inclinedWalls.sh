@@ -15,7 +15,7 @@
 # 0.1 s: 1 and 2 threads, a restart and 2 MPI ranks give the same
 # particles bit for bit.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 23
+plan 25
 
 # tankCase NAME VERTICES EDGES BLOCKS WALLPROBES INSIDEPROBES END
 # [BOUNDARY]: the still-water case with its mesh and probes replaced;
@@ -81,6 +81,15 @@ stillTank()
         return
     fi
     pass "$name runs"
+    # Every particle is inside at t = 0: each is written in the cell that
+    # holds it (the cell search walks the skewed cells along the wall)
+    if grep -q "^Writing sphCloud at time 0: .*just outside" "$case/log.sphFoam"
+    then
+        fail "$name: every particle written in its own cell at t = 0" \
+            "$(grep "^Writing sphCloud at time 0:" "$case/log.sphFoam")"
+    else
+        pass "$name: every particle written in its own cell at t = 0"
+    fi
     if grep -q "^Boundary particles along inclined or curved walls: [1-9]" \
             "$case/log.sphFoam" \
         && grep -q "^Packed [1-9][0-9]* fluid particles" "$case/log.sphFoam"

@@ -121,6 +121,12 @@ Foam::label Foam::sphStateIO::writeCloud
     {
         point p = fluid.r[i];
         label celli = search.findCell(p, seed);
+        if (celli < 0 && seed >= 0)
+        {
+            // The walk from the seed's cell can stop short of a point inside
+            // (seen along an inclined wall's skewed cells): the octree then
+            celli = search.findCell(p);
+        }
         if (celli < 0)
         {
             // Just outside a wall: into the nearest cell, for the cloud only
