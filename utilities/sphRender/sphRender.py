@@ -22,7 +22,7 @@ import re
 import sys
 
 from paraview.simple import (
-    ColorBy, Contour, CreateRenderView, GetColorTransferFunction,
+    ColorBy, Contour, CreateRenderView, ForceTime, GetColorTransferFunction,
     LegacyVTKReader, OpenFOAMReader, ResetCamera, SaveScreenshot, Show, Text)
 
 #: The VOF surface's colour (RGB) and its opacity in a 3D picture
@@ -78,8 +78,9 @@ def foamFile(case):
 
 def vofSurface(case, view, times):
     """The alpha.water = 0.5 iso-surface of the interFoam run in case,
-    shown in view; returns the function giving the VOF time for a
-    picture's time (exits, naming the case, where none is near it)."""
+    shown in view; returns the filter that holds it at a VOF time, its
+    representation and the function giving the VOF time for a picture's
+    time (exits, naming the case, where none is near it)."""
     reader = OpenFOAMReader(FileName=foamFile(case))
     reader.MeshRegions = ["internalMesh"]
     reader.CellArrays = ["alpha.water"]
@@ -96,8 +97,11 @@ def vofSurface(case, view, times):
 
     for t in times:
         vofTime(t)
-    reader.UpdatePipeline(vofTime(times[0]))
-    surface = Contour(Input=reader, ContourBy=["POINTS", "alpha.water"],
+    # At the VOF time itself, not the view's (the reader would take the
+    # time at or before the view's)
+    held = ForceTime(Input=reader, IgnorePipelineTime=1,
+                     ForcedTime=vofTime(times[0]))
+    surface = Contour(Input=held, ContourBy=["POINTS", "alpha.water"],
                       Isosurfaces=[0.5])
     shown = Show(surface, view)
     ColorBy(shown, None)
@@ -105,7 +109,7 @@ def vofSurface(case, view, times):
     # Lit from the camera, a surface seen at a grazing angle would be
     # nearly black: half of its colour regardless of the light
     shown.Ambient = 0.5
-    return reader, shown, vofTime
+    return held, shown, vofTime
 
 
 def main(argv):
@@ -160,7 +164,7 @@ def main(argv):
     fluid.SetScalarBarVisibility(view, True)
     vof = None
     if a.vof:
-        vofReader, vof, vofTime = vofSurface(
+        vofHeld, vof, vofTime = vofSurface(
             os.path.abspath(a.vof), view, a.times)
         if threeD:
             vof.Opacity = vofOpacity
@@ -181,7 +185,7 @@ def main(argv):
         reader.UpdatePipeline(t)
         name = "particles"
         if vof is not None:
-            vofReader.UpdatePipeline(vofTime(t))
+            vofHeld.ForcedTime = vofTime(t)
             name = "particlesOverVOF"
         fluid.RescaleTransferFunctionToDataRange(False, True)
         if not threeD:
