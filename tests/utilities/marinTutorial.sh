@@ -10,10 +10,11 @@
 # SPH run seeds no fluid in the obstacle and loses none in it; interFoam's
 # mesh has the obstacle as a wall patch; the VOF front is found over both
 # ranks from the start; sphRender -vof draws the particles over the VOF
-# surface in 3D, and refuses a VOF case that is not a case. Allclean
+# surface in 3D, and refuses a VOF folder that is not a case or has no
+# alpha.water at the picture's time. Allclean
 # removes what Allrun made.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 12
+plan 13
 
 case="$testRunDir/marinCoarse"
 rm -rf "$case" "$case.ran"
@@ -88,6 +89,16 @@ then
 else
     check "sphRender -vof DIR refuses a DIR that is not a case, naming it" \
         grep -q "sph/constant is not an OpenFOAM case" "$case/log.sphRenderBad"
+fi
+# The SPH sub-case is a case, but its time 0.25 holds only the particles
+if (cd "$case" && sphRender -case sph -vof sph -out comparison 0.25 \
+    > log.sphRenderNoAlpha 2>&1)
+then
+    fail "sphRender -vof DIR refuses a DIR without alpha.water" "it ran"
+else
+    check "sphRender -vof DIR refuses a DIR without alpha.water, naming it" \
+        grep -q "sph has no alpha.water at time 0.25" \
+        "$case/log.sphRenderNoAlpha"
 fi
 
 cp -r "$case" "$case.ran"

@@ -78,15 +78,15 @@ def foamFile(case):
 
 def vofSurface(case, view, times):
     """The alpha.water = 0.5 iso-surface of the interFoam run in case,
-    shown in view; returns the filter that holds it at a VOF time, its
-    representation and the function giving the VOF time for a picture's
-    time (exits, naming the case, where none is near it)."""
+    shown in view; returns its representation and the function that holds
+    it at the VOF time nearest a picture's time (exits, naming the case,
+    where none is near or that time holds no alpha.water)."""
     reader = OpenFOAMReader(FileName=foamFile(case))
     reader.MeshRegions = ["internalMesh"]
     reader.CellArrays = ["alpha.water"]
     have = list(reader.TimestepValues or [])
-    if "alpha.water" not in reader.CellArrays or not have:
-        sys.exit("sphRender: -vof %s: no alpha.water at any time" % case)
+    if not have:
+        sys.exit("sphRender: -vof %s: no time to read" % case)
 
     def vofTime(t):
         nearest = min(have, key=lambda v: abs(v - t))
@@ -99,8 +99,16 @@ def vofSurface(case, view, times):
         vofTime(t)
     # At the VOF time itself, not the view's (the reader would take the
     # time at or before the view's)
-    held = ForceTime(Input=reader, IgnorePipelineTime=1,
-                     ForcedTime=vofTime(times[0]))
+    held = ForceTime(Input=reader, IgnorePipelineTime=1)
+
+    def holdAt(t):
+        held.ForcedTime = vofTime(t)
+        held.UpdatePipeline()
+        if "alpha.water" not in held.CellData.keys():
+            sys.exit("sphRender: -vof %s has no alpha.water at time %g"
+                     % (case, held.ForcedTime))
+
+    holdAt(times[0])
     surface = Contour(Input=held, ContourBy=["POINTS", "alpha.water"],
                       Isosurfaces=[0.5])
     shown = Show(surface, view)
@@ -109,7 +117,7 @@ def vofSurface(case, view, times):
     # Lit from the camera, a surface seen at a grazing angle would be
     # nearly black: half of its colour regardless of the light
     shown.Ambient = 0.5
-    return held, shown, vofTime
+    return shown, holdAt
 
 
 def main(argv):
@@ -164,7 +172,7 @@ def main(argv):
     fluid.SetScalarBarVisibility(view, True)
     vof = None
     if a.vof:
-        vofHeld, vof, vofTime = vofSurface(
+        vof, vofHoldAt = vofSurface(
             os.path.abspath(a.vof), view, a.times)
         if threeD:
             vof.Opacity = vofOpacity
@@ -185,7 +193,7 @@ def main(argv):
         reader.UpdatePipeline(t)
         name = "particles"
         if vof is not None:
-            vofHeld.ForcedTime = vofTime(t)
+            vofHoldAt(t)
             name = "particlesOverVOF"
         fluid.RescaleTransferFunctionToDataRange(False, True)
         if not threeD:
