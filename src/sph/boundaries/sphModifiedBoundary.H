@@ -36,7 +36,7 @@ namespace sphModifiedBoundary
 {
 
 //- Below this kernel sum a fit point is dry
-constexpr scalar minKernelSum = 0.1;
+constexpr scalar minKernelSum = 0.01;
 
 //- Below this reciprocal condition number the fit falls back to Shepard
 constexpr scalar minRcond = 1e-3;

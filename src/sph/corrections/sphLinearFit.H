@@ -143,9 +143,16 @@ private:
         Vector& x
     )
     {
+        // A determinant this small against the entries' scale is that of
+        // a singular matrix (a few collinear neighbours), whose inverse
+        // would overflow; a regular one with rcond >= minRcond is far above
         Matrix inv;
         bool invertible = false;
-        A.computeInverseWithCheck(inv, invertible, 0);
+        const scalar scale = A.cwiseAbs().maxCoeff();
+        A.computeInverseWithCheck
+        (
+            inv, invertible, 1e-14*std::pow(scale, scalar(A.rows()))
+        );
         if (!invertible)
         {
             return false;
