@@ -12,6 +12,10 @@ anything sphFoam writes:
     --arc CX CY R Y1 a circular wall around (CX, CY), the water inside it
                      (the part with x > CX), up to y = Y1, and on along its
                      tangent there
+    --width W        a 3D tank: the section extruded from z = 0 to W
+                     between two more walls (the spacing along the wall
+                     is checked in the row of boundary particles nearest
+                     z = W/2)
 """
 import argparse
 import math
@@ -34,6 +38,7 @@ ap.add_argument("--wallTol", type=float,
 ap.add_argument("--speed", type=float, default=0.01,
                 help="allowed largest speed / sqrt(g H) at the end")
 ap.add_argument("--layers", type=int, default=3)
+ap.add_argument("--width", type=float, help="3D: the tank's extent in z")
 ap.add_argument("--rho0", type=float, default=1000)
 ap.add_argument("--g", type=float, default=9.81)
 a = ap.parse_args()
@@ -88,7 +93,8 @@ else:
 # Boundary particles behind the wall: in layers along its normal, about dx
 # apart along it
 boundary = ff.boundary_particles(a.case)
-behind = [b for b in boundary if facing(b) and 0 < depth(b) < a.layers * dx]
+behind = [b for b in boundary if facing(b) and 0 < depth(b) < a.layers * dx
+          and (not a.width or 0 < b[2] < a.width)]
 offLayer = [b for b in behind
             if abs(depth(b) / dx - math.floor(depth(b) / dx) - 0.5) > 0.02]
 report("boundary particles behind the %s in layers at (k + 1/2) dx from it"
@@ -97,6 +103,10 @@ report("boundary particles behind the %s in layers at (k + 1/2) dx from it"
        "%d off a layer, e.g. %s at %s dx" % (
            len(offLayer), offLayer[:1],
            [round(depth(b) / dx, 3) for b in offLayer[:1]]))
+if a.width:
+    # one row across the width: the rows are the lattice's, dx apart
+    row = min((abs(b[2] - 0.5 * a.width), b[2]) for b in behind)[1]
+    behind = [b for b in behind if abs(b[2] - row) < 0.1 * dx]
 first = sorted(along(b) for b in behind if depth(b) < dx)
 gaps = [q - p for p, q in zip(first, first[1:])]
 report("first layer about dx apart along the %s (%.3f to %.3f dx)"
@@ -104,7 +114,14 @@ report("first layer about dx apart along the %s (%.3f to %.3f dx)"
        gaps and 0.8 * dx < min(gaps) and max(gaps) < 1.25 * dx,
        "spacing %.3f to %.3f dx" % (min(gaps) / dx, max(gaps) / dx)
        if gaps else "none")
-inWater = [b for b in boundary if b[0] > 0 and b[1] > 0 and depth(b) < 0]
+
+def inside(p):
+    """In the tank, walls excluded"""
+    return (p[0] > 0 and p[1] > 0 and depth(p) < 0
+            and (not a.width or 0 < p[2] < a.width))
+
+
+inWater = [b for b in boundary if inside(b)]
 report("no boundary particle in the water", not inWater,
        "%d, e.g. %s" % (len(inWater), inWater[:2]))
 
@@ -134,7 +151,7 @@ times = ff.times(a.case)
 leaks = []
 for time in times:
     for r in ff.cloud(a.case, time)["position"]:
-        if r[0] < 0 or r[1] < 0 or depth(r) > 0:
+        if not inside(r):
             leaks.append((time, r))
 report("no fluid particle outside the walls at the %d written times"
        % len(times), not leaks, "%d, e.g. %s" % (len(leaks), leaks[:2]))

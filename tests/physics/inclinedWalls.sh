@@ -11,11 +11,13 @@
 # is packed before the run; every probe, on the inclined and curved walls
 # too, within 2 % of rho g (H - y) from t = 0.5 s (4 % on the arc); no
 # particle leaks; the mass stays exact; the
-# water stays at rest (below 1 % of sqrt(g H)). Laws on the slope, to
-# 0.1 s: 1 and 2 threads, a restart and 2 MPI ranks give the same
-# particles bit for bit.
+# water stays at rest (below 1 % of sqrt(g H)). The slope tank in 3D
+# (0.1 m wide, dx = 2 cm): the slope a plane of surface particles, the
+# same checks where the water above a probe is at least 10 dx deep. Laws
+# on the slope, to 0.1 s: 1 and 2 threads, a restart and 2 MPI ranks give
+# the same particles bit for bit; in 3D, to 0.04 s, threads and ranks.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 25
+plan 38
 
 # tankCase NAME VERTICES EDGES BLOCKS WALLPROBES INSIDEPROBES END
 # [BOUNDARY]: the still-water case with its mesh and probes replaced;
@@ -101,19 +103,41 @@ stillTank()
             "$(grep -i "along\|packed" "$case/log.sphFoam")"
     fi
     runChecker "$name" "$testLib/checkInclinedTank.py" "$case" \
-        --depth 0.4 --dx 0.01 --from 0.5 --tol 0.02 "$@"
+        --depth 0.4 --from 0.5 --tol 0.02 "$@"
     runChecker "$name: mass" "$testLib/checkMassExact.py" \
         "$name: mass exact at every write" "$case"
 }
 
 slope="$(tankCase slopeTank "$slopeVertices" "()" "$slopeBlocks" \
     "$slopeWallProbes" "$insideProbes" 2)" || exit 1
-stillTank "slope tank" "$slope" --slope 0.3 30
+stillTank "slope tank" "$slope" --dx 0.01 --slope 0.3 30
 arc="$(tankCase arcTank "$arcVertices" "$arcEdges" "$arcBlocks" \
     "$arcWallProbes" "$insideProbes" 2 "$arcBoundary")" || exit 1
 # The arc's wall probes within 4 %: where the packed fluid meets the
 # lattice it rearranges for seconds (below 1 % of sqrt(g H))
-stillTank "curved tank" "$arc" --arc 0.3 0.6 0.6 0.3 --wallTol 0.04
+stillTank "curved tank" "$arc" --dx 0.01 --arc 0.3 0.6 0.6 0.3 --wallTol 0.04
+
+# The slope tank in 3D: its section extruded 0.1 m between two more walls,
+# at dx = 2 cm (the slope a plane of surface particles whose rows along z
+# are the lattice's); probes mid-width, where the water above is at least
+# 10 dx deep (nearer the surface the error of the coarse free surface is
+# the same inside the water as on the walls)
+slope3DVertices="((0 0 0) (0.3 0 0) (1.339230485 0.6 0) (0 0.6 0)
+    (0 0 0.1) (0.3 0 0.1) (1.339230485 0.6 0.1) (0 0.6 0.1))"
+slope3DBoundary="(walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4)
+        (0 3 2 1) (4 5 6 7)); }
+    atmosphere { type patch; faces ((3 7 6 2)); })"
+slope3DWallProbes="((0 0.1 0.05) (0 0.2 0.05) (0.1 0 0.05) (0.2 0 0.05)
+    (0.386603 0.05 0.05) (0.473205 0.1 0.05) (0.646410 0.2 0.05))"
+slope3DInsideProbes="((0.25 0.05 0.05) (0.25 0.2 0.05) (0.45 0.15 0.05)
+    (0.5 0.2 0.05))"
+slope3DBlocks="(hex (0 1 2 3 4 5 6 7) (36 30 5) simpleGrading (1 1 1))"
+slope3D="$(tankCase slopeTank3D "$slope3DVertices" "()" "$slope3DBlocks" \
+    "$slope3DWallProbes" "$slope3DInsideProbes" 2 "$slope3DBoundary")" \
+    || exit 1
+setEntry "$slope3D" constant/sphProperties dx 0.02
+stillTank "3D slope tank" "$slope3D" --dx 0.02 --layers 4 --width 0.1 \
+    --slope 0.3 30
 
 # The laws, with surface particles and packing: threads, restart, ranks
 lawCase()
@@ -125,10 +149,12 @@ lawCase()
     setEntry "$case" system/controlDict writePrecision 17
     echo "$case"
 }
+# sameAt NAME CASE1 CASE2 [TIME]: the restart files at TIME (0.1) the same
 sameAt()
 {
-    sameFiles "$1" "$2/0.1" "$3/0.1" 10 \
-        $(cd "$2/0.1" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
+    local t="${4:-0.1}"
+    sameFiles "$1" "$2/$t" "$3/$t" 10 \
+        $(cd "$2/$t" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
             uniform/sphState)
 }
 one="$(lawCase slopeThreads1 0.1)" || exit 1
@@ -151,3 +177,30 @@ OMP_NUM_THREADS=1 runParallel "$ranks" 2
 runChecker "slope tank on 2 ranks" "$testLib/checkSameParticles.py" \
     "slope tank: 2 ranks (split across the slope) equal the serial run" \
     "$one" "$ranks" 0.1
+
+# The 3D slope's plane on 2 threads and 2 ranks (each rank gathers every
+# rank's wall faces, so its surface particles are the serial run's), to
+# 0.04 s
+lawCase3D()
+{
+    local case
+    case="$(tankCase "$1" "$slope3DVertices" "()" "$slope3DBlocks" \
+        "$slope3DWallProbes" "$slope3DInsideProbes" 0.04 \
+        "$slope3DBoundary")" || return 1
+    setEntry "$case" constant/sphProperties dx 0.02
+    setEntry "$case" system/controlDict writeInterval 0.02
+    setEntry "$case" system/controlDict writePrecision 17
+    echo "$case"
+}
+one3D="$(lawCase3D slope3DThreads1)" || exit 1
+two3D="$(lawCase3D slope3DThreads2)" || exit 1
+OMP_NUM_THREADS=1 runSolver "$one3D"
+OMP_NUM_THREADS=2 runSolver "$two3D"
+sameAt "3D slope tank: 1 and 2 threads give identical files" \
+    "$one3D" "$two3D" 0.04
+ranks3D="$(lawCase3D slope3DRanks2)" || exit 1
+decompose "$ranks3D" simple 2
+OMP_NUM_THREADS=1 runParallel "$ranks3D" 2
+runChecker "3D slope tank on 2 ranks" "$testLib/checkSameParticles.py" \
+    "3D slope tank: 2 ranks (split across the slope) equal the serial run" \
+    "$one3D" "$ranks3D" 0.04

@@ -24,7 +24,7 @@ Description
     The packing runs on every rank over the whole lattice's water, so the
     positions are the same on any number of ranks; each rank then takes
     its own particles' positions. Nothing moves in a case without surface
-    particles (walls along the lattice, 3D cases).
+    particles (walls along the lattice, curved walls in 3D).
 
 SourceFiles
     sphWallPacking.C

@@ -5,30 +5,13 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphWallSurface.H"
-#include "wallPolyPatch.H"
-#include "treeDataEdge.H"
 #include "unitConversion.H"
-#include <algorithm>
-#include <map>
-
-namespace
-{
-
-//- A wall face of a 2D case as a segment in the lattice plane, from a to
-//  b, the wall normal (out of the fluid) on its right
-struct wallSegment
-{
-    Foam::point a;
-    Foam::point b;
-    Foam::label patch;
-};
-
-}
 
 
 bool Foam::sphWallSurface::alongLattice(const vector& n)
 {
-    return cmptMax(cmptMag(n)) > 1 - 1e-9*mag(n);
+    static const scalar cosTurn = std::cos(degToRad(maxPlaneTurn));
+    return cmptMax(cmptMag(n)) > cosTurn*mag(n);
 }
 
 
@@ -42,317 +25,26 @@ Foam::sphWallSurface::sphWallSurface
     const label nLayers
 )
 {
-    if (emptyDir < 0)
+    if (emptyDir >= 0)
     {
-        return;
+        followLines(mesh, search, emptyDir, plane, dx, nLayers);
     }
-    const direction u = (emptyDir + 1) % 3;
-    const direction v = (emptyDir + 2) % 3;
-    // The normal on the right of a segment, in the lattice plane
-    auto rightNormal = [&](const point& a, const point& b) -> vector
+    else
     {
-        vector n(Zero);
-        n[u] = b[v] - a[v];
-        n[v] = a[u] - b[u];
-        return normalised(n);
-    };
+        followPlanes(mesh, search, dx, nLayers);
+    }
+}
 
-    // This rank's wall faces as segments: each face spans the empty
-    // direction, its points on the front side are the segment's ends
-    const scalar mid =
-        0.5*(mesh.bounds().min()[emptyDir] + mesh.bounds().max()[emptyDir]);
-    DynamicList<wallSegment> mine;
-    bool anyInclined = false;
-    for (const polyPatch& pp : mesh.boundaryMesh())
-    {
-        if (!isA<wallPolyPatch>(pp))
-        {
-            continue;
-        }
-        forAll(pp, i)
-        {
-            const label facei = pp.start() + i;
-            DynamicList<point> ends(2);
-            for (const label pointi : mesh.faces()[facei])
-            {
-                point q = mesh.points()[pointi];
-                if (q[emptyDir] < mid)
-                {
-                    q[emptyDir] = plane;
-                    ends.append(q);
-                }
-            }
-            if (ends.size() != 2)
-            {
-                FatalErrorInFunction
-                    << "Wall face " << facei << " of patch " << pp.name()
-                    << " has " << ends.size() << " points on the front of"
-                    << " the 2D mesh, not 2: a 2D mesh is one cell thick"
-                    << " with every wall face spanning it" << exit(FatalError);
-            }
-            vector area(mesh.faceAreas()[facei]);
-            area[emptyDir] = 0;
-            wallSegment s{ends[0], ends[1], pp.index()};
-            if ((rightNormal(s.a, s.b) & area) < 0)
-            {
-                std::swap(s.a, s.b);
-            }
-            anyInclined = anyInclined || !alongLattice(rightNormal(s.a, s.b));
-            mine.append(s);
-        }
-    }
-    // Walls all along the lattice (boxes): nothing to gather or place
-    if (!returnReduce(anyInclined, orOp<bool>()))
-    {
-        return;
-    }
 
-    // Every rank's, ordered by their points (the same on any number of
-    // ranks: every face is on one rank)
-    List<List<point>> ends(Pstream::nProcs());
-    List<labelList> owners(Pstream::nProcs());
-    {
-        List<point>& e = ends[Pstream::myProcNo()];
-        labelList& o = owners[Pstream::myProcNo()];
-        e.setSize(2*mine.size());
-        o.setSize(mine.size());
-        forAll(mine, i)
-        {
-            e[2*i] = mine[i].a;
-            e[2*i + 1] = mine[i].b;
-            o[i] = mine[i].patch;
-        }
-    }
-    Pstream::gatherList(ends);
-    Pstream::scatterList(ends);
-    Pstream::gatherList(owners);
-    Pstream::scatterList(owners);
-    List<wallSegment> segs;
-    {
-        DynamicList<wallSegment> all;
-        forAll(ends, proci)
-        {
-            forAll(owners[proci], i)
-            {
-                all.append
-                (
-                    wallSegment
-                    {
-                        ends[proci][2*i], ends[proci][2*i + 1],
-                        owners[proci][i]
-                    }
-                );
-            }
-        }
-        segs.transfer(all);
-    }
-    auto before = [&](const point& p, const point& q)
-    {
-        return p[u] < q[u] || (p[u] == q[u] && p[v] < q[v]);
-    };
-    std::sort
-    (
-        segs.begin(), segs.end(),
-        [&](const wallSegment& x, const wallSegment& y)
-        {
-            return before(x.a, y.a) || (x.a == y.a && before(x.b, y.b));
-        }
-    );
-    const label nSegs = segs.size();
-    List<vector> normal(nSegs);
-    List<bool> inclined(nSegs);
-    forAll(segs, s)
-    {
-        normal[s] = rightNormal(segs[s].a, segs[s].b);
-        inclined[s] = !alongLattice(normal[s]);
-    }
-
-    // Consecutive inclined segments that turn by at most maxTurn belong
-    // to one piece
-    typedef std::pair<scalar, scalar> key;
-    auto keyOf = [&](const point& p) { return key(p[u], p[v]); };
-    std::map<key, label> startsAt;
-    forAll(segs, s)
-    {
-        startsAt.emplace(keyOf(segs[s].a), s);
-    }
-    const scalar cosMaxTurn = std::cos(degToRad(maxTurn));
-    next_.setSize(nSegs, -1);
-    prev_.setSize(nSegs, -1);
-    labelList& next = next_;
-    labelList& prev = prev_;
-    forAll(segs, s)
-    {
-        const auto iter = startsAt.find(keyOf(segs[s].b));
-        if (iter == startsAt.end())
-        {
-            continue;
-        }
-        const label t = iter->second;
-        if
-        (
-            inclined[s] && inclined[t] && t != s
-         && (normal[s] & normal[t]) >= cosMaxTurn
-        )
-        {
-            next[s] = t;
-            prev[t] = s;
-        }
-    }
-    pieceOf_.setSize(nSegs, -1);
-    labelList& pieceOf = pieceOf_;
-    DynamicList<labelList> pieces;
-    DynamicList<bool> closed;
-    auto walk = [&](const label first)
-    {
-        DynamicList<label> chain;
-        label s = first;
-        do
-        {
-            pieceOf[s] = pieces.size();
-            chain.append(s);
-            s = next[s];
-        } while (s >= 0 && s != first);
-        closed.append(s == first);
-        pieces.append(labelList(std::move(chain)));
-    };
-    forAll(segs, s)
-    {
-        if (inclined[s] && prev[s] < 0)
-        {
-            walk(s);
-        }
-    }
-    forAll(segs, s)
-    {
-        // What is left are closed loops
-        if (inclined[s] && pieceOf[s] < 0)
-        {
-            walk(s);
-        }
-    }
-    if (pieces.empty())
-    {
-        return;
-    }
-
-    // Each piece sampled at a spacing near dx, with nLayers under each
-    // sample along the normal interpolated between the joints' bisectors
-    DynamicList<point> cand;
-    DynamicList<point> candWall;
-    DynamicList<label> candPiece;
-    DynamicList<label> candPatch;
-    DynamicList<scalar> candDepth;
-    forAll(pieces, piecei)
-    {
-        const labelList& chain = pieces[piecei];
-        const label m = chain.size();
-        List<vector> joint(m + 1);
-        for (label j = 1; j < m; ++j)
-        {
-            joint[j] = normalised(normal[chain[j - 1]] + normal[chain[j]]);
-        }
-        if (closed[piecei])
-        {
-            joint[0] = joint[m] =
-                normalised(normal[chain[m - 1]] + normal[chain[0]]);
-        }
-        else
-        {
-            joint[0] = normal[chain[0]];
-            joint[m] = normal[chain[m - 1]];
-        }
-        scalarList start(m + 1, scalar(0));
-        for (label j = 0; j < m; ++j)
-        {
-            const wallSegment& sg = segs[chain[j]];
-            start[j + 1] = start[j] + mag(sg.b - sg.a);
-        }
-        const label nSamples = max(label(1), label(std::round(start[m]/dx)));
-        const scalar ds = start[m]/nSamples;
-        label j = 0;
-        for (label i = 0; i < nSamples; ++i)
-        {
-            const scalar s = (i + 0.5)*ds;
-            while (j < m - 1 && s > start[j + 1])
-            {
-                ++j;
-            }
-            const wallSegment& sg = segs[chain[j]];
-            const scalar f = (s - start[j])/(start[j + 1] - start[j]);
-            const point w = sg.a + f*(sg.b - sg.a);
-            const vector n = normalised((1 - f)*joint[j] + f*joint[j + 1]);
-            for (label k = 0; k < nLayers; ++k)
-            {
-                const scalar depth = (k + 0.5)*dx;
-                cand.append(w + depth*n);
-                candWall.append(w);
-                candPiece.append(piecei);
-                candPatch.append(sg.patch);
-                candDepth.append(depth);
-            }
-        }
-    }
-
-    // Kept where the nearest wall is the candidate's own piece, about as
-    // far as its depth (not through a thin solid or past a convex one's
-    // centre), and outside the mesh on every rank
-    edgePoints_.setSize(2*nSegs);
-    edges_.setSize(nSegs);
-    forAll(segs, s)
-    {
-        edgePoints_[2*s] = segs[s].a;
-        edgePoints_[2*s + 1] = segs[s].b;
-        edges_[s] = edge(2*s, 2*s + 1);
-    }
-    treeBoundBox box(edgePoints_);
-    box.min() -= vector::uniform((nLayers + 1)*dx);
-    box.max() += vector::uniform((nLayers + 1)*dx);
-    edgeTree_.reset
-    (
-        new indexedOctree<treeDataEdge>
-        (
-            treeDataEdge(false, edges_, edgePoints_, identity(nSegs)),
-            box, 8, 10, 3.0
-        )
-    );
-    const indexedOctree<treeDataEdge>& edgeTree = edgeTree_();
-    reach2_ = sqr((nLayers + 1)*dx);
-    tolerance_ = 1e-6*dx;
-    DynamicList<char> inMesh(cand.size());
-    for (const point& c : cand)
-    {
-        inMesh.append(search.findCell(c) >= 0);
-    }
-    if (Pstream::parRun())
-    {
-        Pstream::listCombineGather(inMesh, maxEqOp<char>());
-        Pstream::listCombineScatter(inMesh);
-    }
-    DynamicList<point> kept;
-    DynamicList<point> keptWall;
-    DynamicList<label> keptPatch;
-    const scalar reach2 = sqr((nLayers + 1)*dx);
-    forAll(cand, c)
-    {
-        const pointIndexHit hit = edgeTree.findNearest(cand[c], reach2);
-        if
-        (
-            !inMesh[c] && hit.hit()
-         && pieceOf[hit.index()] == candPiece[c]
-         && mag(hit.hitPoint() - cand[c]) > 0.9*candDepth[c]
-        )
-        {
-            kept.append(cand[c]);
-            keptWall.append(candWall[c]);
-            keptPatch.append(candPatch[c]);
-        }
-    }
-    points.transfer(kept);
-    wallPoints.transfer(keptWall);
-    patches.transfer(keptPatch);
+void Foam::sphWallSurface::finish
+(
+    const scalar dx,
+    const label nPieces,
+    const char* what
+)
+{
     Info<< "Boundary particles along inclined or curved walls: "
-        << points.size() << " in " << pieces.size() << " piece(s)" << endl;
+        << points.size() << " in " << nPieces << " " << what << endl;
 
     if (points.size())
     {
@@ -372,6 +64,19 @@ Foam::sphWallSurface::sphWallSurface
 
 bool Foam::sphWallSurface::covers(const point& p) const
 {
+    if (faceSearch_.valid())
+    {
+        // Covered where the nearest wall point is the foot of the normal
+        // to one of the planes through p (not on the plane's edge)
+        const pointIndexHit hit =
+            faceSearch_->tree().findNearest(p, reach2_);
+        if (!hit.hit() || planeOf_[hit.index()] < 0)
+        {
+            return false;
+        }
+        const vector d = p - hit.hitPoint();
+        return (d & planeNormal_[planeOf_[hit.index()]]) > 0.999*mag(d);
+    }
     if (!edgeTree_.valid())
     {
         return false;

@@ -7,18 +7,28 @@ Class
     Foam::sphWallSurface
 
 Description
-    Boundary particles that follow the inclined and curved walls of a 2D
-    case. A wall along a lattice axis gets lattice boundary particles (the
-    lattice is then exact); behind any other wall face a lattice is a
-    staircase whose particles are not dx apart along the wall and not in
-    columns along its normal. Here the wall faces that are not along a
-    lattice axis are chained into pieces (split where the wall turns by
-    more than maxTurn, and where it meets a wall along the lattice), each
-    piece is sampled at a spacing near dx along its length, and nLayers
-    particles are placed under each sample along the wall normal, at
-    (k + 1/2) dx. On a curved piece the normal is interpolated between the
-    bisectors at the faces' joints, so that the layers fan out without
-    gaps.
+    Boundary particles that follow the inclined and curved walls. A wall
+    along a lattice axis gets lattice boundary particles (the lattice is
+    then exact); behind any other wall face a lattice is a staircase whose
+    particles are not dx apart along the wall and not in columns along its
+    normal.
+
+    2D: the wall faces that are not along a lattice axis are chained into
+    pieces (split where the wall turns by more than maxTurn, and where it
+    meets a wall along the lattice), each piece is sampled at a spacing
+    near dx along its length, and nLayers particles are placed under each
+    sample along the wall normal, at (k + 1/2) dx. On a curved piece the
+    normal is interpolated between the bisectors at the faces' joints, so
+    that the layers fan out without gaps.
+
+    3D: the wall faces that are not along a lattice axis are grouped into
+    planes (normals within maxPlaneTurn, offsets within a hundredth of
+    dx); each plane at least minPlaneWidth wide both ways is sampled on a
+    square grid of spacing near dx in its own axes (one of them the lattice
+    axis most nearly in the plane, so that a wall extruded along an axis
+    keeps the lattice's rows along it), with nLayers particles under each
+    sample along the normal. Curved walls in 3D (many narrow planes) keep
+    the lattice.
 
     A particle is kept only where its nearest wall face is one of its own
     piece's and it lies outside the mesh: at a corner where the solid is
@@ -28,11 +38,12 @@ Description
 
     The faces are gathered from every rank and ordered by their points, so
     the particles, their order and their ids are the same on any number
-    of ranks. 3D cases get no surface particles (their walls keep the
-    lattice).
+    of ranks.
 
 SourceFiles
     sphWallSurface.C
+    sphWallSurface2D.C
+    sphWallSurface3D.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -44,6 +55,8 @@ SourceFiles
 #include "indexedOctree.H"
 #include "treeDataPoint.H"
 #include "treeDataEdge.H"
+#include "triSurface.H"
+#include "triSurfaceSearch.H"
 
 namespace Foam
 {
@@ -52,10 +65,17 @@ class sphWallSurface
 {
 public:
 
-    //- Largest turn between two wall faces of one piece [degrees]
+    //- Largest turn between two wall faces of one piece (2D) [degrees]
     static constexpr scalar maxTurn = 15;
 
-    //- Whether a wall with normal n is a plane of the lattice
+    //- Largest turn between two wall faces of one plane (3D) [degrees]
+    static constexpr scalar maxPlaneTurn = 1;
+
+    //- Narrowest plane that gets surface particles (3D), in dx
+    static constexpr scalar minPlaneWidth = 2;
+
+    //- Whether a wall with normal n is a plane of the lattice (within
+    //  maxPlaneTurn: a snappyHexMesh wall along an axis is not exactly so)
     static bool alongLattice(const vector& n);
 
     // Results
@@ -69,7 +89,7 @@ public:
 
         //- The surface particles of the mesh's wall patches; plane is the
         //  lattice plane's coordinate in the empty direction of a 2D case
-        //  (emptyDir < 0: none)
+        //  (emptyDir < 0: a 3D case)
         sphWallSurface
         (
             const polyMesh& mesh,
@@ -87,8 +107,8 @@ public:
     // Member Functions
 
         //- Whether the surface particles cover p: its nearest wall point
-        //  lies on a piece, not at one of the piece's ends (behind a
-        //  corner the lattice fills)
+        //  lies on a piece, not at one of the piece's ends or edges
+        //  (behind a corner the lattice fills)
         bool covers(const point& p) const;
 
         //- Whether a surface particle lies closer than radius to p
@@ -96,6 +116,19 @@ public:
 
 
 private:
+
+    // 2D: chains of wall segments
+
+        //- Place the particles along the inclined lines of a 2D case
+        void followLines
+        (
+            const polyMesh& mesh,
+            const meshSearch& search,
+            const label emptyDir,
+            const scalar plane,
+            const scalar dx,
+            const label nLayers
+        );
 
         //- The wall faces of every rank as segments (two points each) and
         //  the search over them
@@ -111,8 +144,30 @@ private:
         labelList next_;
         labelList prev_;
 
-        //- Search over the surface particles
-        autoPtr<indexedOctree<treeDataPoint>> tree_;
+    // 3D: planes of wall faces
+
+        //- Place the particles on the inclined planes of a 3D case
+        void followPlanes
+        (
+            const polyMesh& mesh,
+            const meshSearch& search,
+            const scalar dx,
+            const label nLayers
+        );
+
+        //- The wall faces of every rank as triangles, the search over
+        //  them, the plane of each triangle (-1: none) and the planes'
+        //  normals (out of the fluid)
+        autoPtr<triSurface> faces_;
+        autoPtr<triSurfaceSearch> faceSearch_;
+        labelList planeOf_;
+        List<vector> planeNormal_;
+
+    //- Search over the surface particles
+    autoPtr<indexedOctree<treeDataPoint>> tree_;
+
+    //- Build the search over the particles and say how many there are
+    void finish(const scalar dx, const label nPieces, const char* what);
 };
 
 } // End namespace Foam

@@ -1,0 +1,388 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "sphWallSurface.H"
+#include "wallPolyPatch.H"
+#include "unitConversion.H"
+#include <algorithm>
+
+namespace
+{
+
+//- x, then y, then z
+bool lexLess(const Foam::point& p, const Foam::point& q)
+{
+    return
+        p.x() < q.x()
+     || (p.x() == q.x() && (p.y() < q.y() || (p.y() == q.y() && p.z() < q.z())));
+}
+
+//- A wall face of any rank: its points, from its smallest one on (so that
+//  it reads the same on any decomposition), and its patch
+struct gatheredFace
+{
+    Foam::label start;
+    Foam::label size;
+    Foam::label patch;
+};
+
+//- An inclined plane of wall faces
+struct wallPlane
+{
+    Foam::vector refNormal;
+    Foam::scalar refOffset;
+    Foam::vector area = Foam::Zero;
+    Foam::vector areaCentre = Foam::Zero;
+    Foam::scalar magArea = 0;
+};
+
+}
+
+
+void Foam::sphWallSurface::followPlanes
+(
+    const polyMesh& mesh,
+    const meshSearch& search,
+    const scalar dx,
+    const label nLayers
+)
+{
+    // This rank's wall faces, each from its smallest point on
+    DynamicList<point> myPoints;
+    DynamicList<label> mySizes;
+    DynamicList<label> myPatches;
+    bool anyInclined = false;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+        forAll(pp, i)
+        {
+            const label facei = pp.start() + i;
+            const face& f = mesh.faces()[facei];
+            label first = 0;
+            forAll(f, j)
+            {
+                if (lexLess(mesh.points()[f[j]], mesh.points()[f[first]]))
+                {
+                    first = j;
+                }
+            }
+            forAll(f, j)
+            {
+                myPoints.append(mesh.points()[f[(first + j) % f.size()]]);
+            }
+            mySizes.append(f.size());
+            myPatches.append(pp.index());
+            anyInclined =
+                anyInclined || !alongLattice(mesh.faceAreas()[facei]);
+        }
+    }
+    // Walls all along the lattice (boxes): nothing to gather or place
+    if (!returnReduce(anyInclined, orOp<bool>()))
+    {
+        return;
+    }
+
+    // Every rank's, ordered by their points (the same on any number of
+    // ranks: every face is on one rank)
+    List<pointField> rankPoints(Pstream::nProcs());
+    List<labelList> rankSizes(Pstream::nProcs());
+    List<labelList> rankPatches(Pstream::nProcs());
+    rankPoints[Pstream::myProcNo()] = std::move(myPoints);
+    rankSizes[Pstream::myProcNo()] = std::move(mySizes);
+    rankPatches[Pstream::myProcNo()] = std::move(myPatches);
+    Pstream::gatherList(rankPoints);
+    Pstream::scatterList(rankPoints);
+    Pstream::gatherList(rankSizes);
+    Pstream::scatterList(rankSizes);
+    Pstream::gatherList(rankPatches);
+    Pstream::scatterList(rankPatches);
+    pointField facePoints;
+    List<gatheredFace> faces;
+    {
+        DynamicList<point> pts;
+        DynamicList<gatheredFace> all;
+        forAll(rankSizes, proci)
+        {
+            label at = 0;
+            forAll(rankSizes[proci], i)
+            {
+                const label n = rankSizes[proci][i];
+                all.append(gatheredFace{pts.size(), n, rankPatches[proci][i]});
+                for (label j = 0; j < n; ++j)
+                {
+                    pts.append(rankPoints[proci][at + j]);
+                }
+                at += n;
+            }
+        }
+        facePoints.transfer(pts);
+        faces.transfer(all);
+    }
+    std::sort
+    (
+        faces.begin(), faces.end(),
+        [&](const gatheredFace& x, const gatheredFace& y)
+        {
+            for (label j = 0; j < min(x.size, y.size); ++j)
+            {
+                const point& p = facePoints[x.start + j];
+                const point& q = facePoints[y.start + j];
+                if (p != q)
+                {
+                    return lexLess(p, q);
+                }
+            }
+            return x.size < y.size;
+        }
+    );
+
+    // Area vector (out of the fluid) and centre of each face
+    const label nFaces = faces.size();
+    List<vector> faceArea(nFaces, Zero);
+    List<point> faceCentre(nFaces, Zero);
+    forAll(faces, fi)
+    {
+        const gatheredFace& f = faces[fi];
+        for (label j = 0; j < f.size; ++j)
+        {
+            const point& a = facePoints[f.start + j];
+            const point& b = facePoints[f.start + (j + 1) % f.size];
+            faceArea[fi] += 0.5*(a ^ b);
+            faceCentre[fi] += a/f.size;
+        }
+    }
+
+    // Inclined faces grouped into planes, each joining the first plane
+    // whose normal and offset it shares
+    const scalar cosTurn = std::cos(degToRad(maxPlaneTurn));
+    const scalar offsetTolerance = 0.01*dx;
+    DynamicList<wallPlane> planes;
+    labelList planeOfFace(nFaces, -1);
+    forAll(faces, fi)
+    {
+        const vector& A = faceArea[fi];
+        if (mag(A) < VSMALL || alongLattice(A))
+        {
+            continue;
+        }
+        const vector n = normalised(A);
+        label pi = 0;
+        for (; pi < planes.size(); ++pi)
+        {
+            const wallPlane& P = planes[pi];
+            if
+            (
+                (n & P.refNormal) > cosTurn
+             && mag((faceCentre[fi] & P.refNormal) - P.refOffset)
+              < offsetTolerance
+            )
+            {
+                break;
+            }
+        }
+        if (pi == planes.size())
+        {
+            wallPlane P;
+            P.refNormal = n;
+            P.refOffset = faceCentre[fi] & n;
+            planes.append(P);
+        }
+        wallPlane& P = planes[pi];
+        P.area += A;
+        P.areaCentre += mag(A)*faceCentre[fi];
+        P.magArea += mag(A);
+        planeOfFace[fi] = pi;
+    }
+
+    // Each plane's axes: e1 the lattice axis most nearly in the plane,
+    // made normal to it, e2 across; its extent along them
+    const label nPlanes = planes.size();
+    List<vector> N(nPlanes);
+    List<vector> e1(nPlanes);
+    List<vector> e2(nPlanes);
+    scalarList offset(nPlanes);
+    List<vector2D> lo(nPlanes, vector2D(VGREAT, VGREAT));
+    List<vector2D> hi(nPlanes, vector2D(-VGREAT, -VGREAT));
+    forAll(planes, pi)
+    {
+        N[pi] = normalised(planes[pi].area);
+        offset[pi] = (planes[pi].areaCentre/planes[pi].magArea) & N[pi];
+        direction d = 0;
+        for (direction c = 1; c < 3; ++c)
+        {
+            if (mag(N[pi][c]) < mag(N[pi][d]))
+            {
+                d = c;
+            }
+        }
+        vector axis(Zero);
+        axis[d] = 1;
+        e1[pi] = normalised(axis - N[pi][d]*N[pi]);
+        e2[pi] = N[pi] ^ e1[pi];
+    }
+    forAll(faces, fi)
+    {
+        const label pi = planeOfFace[fi];
+        if (pi < 0)
+        {
+            continue;
+        }
+        for (label j = 0; j < faces[fi].size; ++j)
+        {
+            const point& p = facePoints[faces[fi].start + j];
+            const vector2D ab(p & e1[pi], p & e2[pi]);
+            lo[pi] = min(lo[pi], ab);
+            hi[pi] = max(hi[pi], ab);
+        }
+    }
+
+    // Planes narrower than minPlaneWidth (the facets of a curved wall)
+    // keep the lattice; the others are numbered in order
+    labelList used(nPlanes, -1);
+    label nUsed = 0;
+    forAll(planes, pi)
+    {
+        const vector2D L = hi[pi] - lo[pi];
+        if (min(L.x(), L.y()) >= minPlaneWidth*dx)
+        {
+            used[pi] = nUsed++;
+        }
+    }
+    if (nUsed == 0)
+    {
+        Info<< "Boundary particles along inclined or curved walls: none"
+            << " (the " << nPlanes << " inclined plane(s) are narrower than "
+            << minPlaneWidth << " dx: the lattice stands behind them)"
+            << endl;
+        return;
+    }
+    planeNormal_.setSize(nUsed);
+    forAll(planes, pi)
+    {
+        if (used[pi] >= 0)
+        {
+            planeNormal_[used[pi]] = N[pi];
+        }
+    }
+
+    // The faces as triangles, for the nearest wall of any point
+    {
+        List<labelledTri> tris;
+        DynamicList<labelledTri> all;
+        DynamicList<label> planeOfTri;
+        forAll(faces, fi)
+        {
+            const gatheredFace& f = faces[fi];
+            const label pi = planeOfFace[fi] < 0 ? -1 : used[planeOfFace[fi]];
+            for (label j = 1; j + 1 < f.size; ++j)
+            {
+                all.append
+                (
+                    labelledTri(f.start, f.start + j, f.start + j + 1, 0)
+                );
+                planeOfTri.append(pi);
+            }
+        }
+        tris.transfer(all);
+        planeOf_.transfer(planeOfTri);
+        faces_.reset(new triSurface(tris, facePoints));
+        faceSearch_.reset(new triSurfaceSearch(faces_()));
+    }
+    labelList patchOfTri(planeOf_.size());
+    {
+        label t = 0;
+        forAll(faces, fi)
+        {
+            for (label j = 1; j + 1 < faces[fi].size; ++j)
+            {
+                patchOfTri[t++] = faces[fi].patch;
+            }
+        }
+    }
+    // Lattice points behind a plane lie up to nLayers dx along each axis
+    // from the wall
+    reach2_ = 3*sqr((nLayers + 1)*dx);
+
+    // Each plane sampled on a grid of spacing near dx, with nLayers under
+    // each sample along the normal
+    DynamicList<point> cand;
+    DynamicList<label> candPlane;
+    DynamicList<scalar> candDepth;
+    forAll(planes, pi)
+    {
+        if (used[pi] < 0)
+        {
+            continue;
+        }
+        const vector2D L = hi[pi] - lo[pi];
+        const label na = max(label(1), label(std::round(L.x()/dx)));
+        const label nb = max(label(1), label(std::round(L.y()/dx)));
+        for (label i = 0; i < na; ++i)
+        for (label j = 0; j < nb; ++j)
+        {
+            const point w =
+                (lo[pi].x() + (i + 0.5)*L.x()/na)*e1[pi]
+              + (lo[pi].y() + (j + 0.5)*L.y()/nb)*e2[pi]
+              + offset[pi]*N[pi];
+            for (label k = 0; k < nLayers; ++k)
+            {
+                const scalar depth = (k + 0.5)*dx;
+                cand.append(w + depth*N[pi]);
+                candPlane.append(used[pi]);
+                candDepth.append(depth);
+            }
+        }
+    }
+
+    // Kept where the nearest wall point is the foot of the candidate on
+    // its own plane (not past the plane's edge, not through a thin solid)
+    // and outside the mesh on every rank
+    DynamicList<char> inMesh(cand.size());
+    for (const point& c : cand)
+    {
+        inMesh.append(search.findCell(c) >= 0);
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(inMesh, maxEqOp<char>());
+        Pstream::listCombineScatter(inMesh);
+    }
+    const indexedOctree<treeDataTriSurface>& tree = faceSearch_->tree();
+    const scalar candReach2 = sqr((nLayers + 1)*dx);
+    DynamicList<point> kept;
+    DynamicList<point> keptWall;
+    DynamicList<label> keptPatch;
+    forAll(cand, c)
+    {
+        if (inMesh[c])
+        {
+            continue;
+        }
+        const pointIndexHit hit = tree.findNearest(cand[c], candReach2);
+        if
+        (
+            hit.hit() && planeOf_[hit.index()] == candPlane[c]
+         && mag(mag(hit.hitPoint() - cand[c]) - candDepth[c])
+          < offsetTolerance
+        )
+        {
+            kept.append(cand[c]);
+            keptWall.append(hit.hitPoint());
+            keptPatch.append(patchOfTri[hit.index()]);
+        }
+    }
+    points.transfer(kept);
+    wallPoints.transfer(keptWall);
+    patches.transfer(keptPatch);
+    finish(dx, nUsed, "plane(s)");
+}
+
+
+// ************************************************************************* //
