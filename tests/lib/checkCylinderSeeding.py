@@ -23,6 +23,9 @@ ap.add_argument("--water", type=float, nargs=2, default=(0.25, 0.15),
 ap.add_argument("--time", default="0",
                 help="the time of the VTK file (later: only the checks"
                      " that hold after the water has moved)")
+ap.add_argument("--still", type=float, metavar="DEPTH",
+                help="still water DEPTH deep: at rest at TIME (largest"
+                     " speed below 1 %% of sqrt(g DEPTH))")
 a = ap.parse_args()
 
 
@@ -42,12 +45,23 @@ dx, R = a.dx, a.radius
 rf = np.hypot(fluid[:, 0] - a.axis[0], fluid[:, 1] - a.axis[1])
 rb = np.hypot(b[:, 0] - a.axis[0], b[:, 1] - a.axis[1])
 
-inside = int((rf < R - 0.5*dx).sum())
-report("no fluid particle inside the cylinder (%d of %d within R - dx/2;"
+# Still water must keep off the wall itself: none inside the STL's 48
+# facets (their inscribed circle); else none deeper than dx/2
+limit, what = ((R * math.cos(math.pi / 48), "its facets") if a.still
+               else (R - 0.5*dx, "R - dx/2"))
+inside = int((rf < limit).sum())
+report("no fluid particle inside the cylinder (%d of %d within %s;"
        " nearest %.4f m from its axis, R = %.3f m)"
-       % (inside, len(fluid), rf.min(), R), inside == 0)
+       % (inside, len(fluid), what, rf.min(), R), inside == 0)
 outside = int(((fluid < 0) | (fluid > np.array(a.tank))).any(axis=1).sum())
 report("no fluid particle outside the tank (%d)" % outside, outside == 0)
+if a.still:
+    speed = np.linalg.norm(
+        vtk_to_numpy(data.GetPointData().GetArray("U"))[kind == 0], axis=1)
+    scale = math.sqrt(9.81 * a.still)
+    report("at rest at t = %s: largest speed %.2g sqrt(g H) (below 0.01)"
+           % (a.time, speed.max() / scale), speed.max() < 0.01 * scale,
+           "%.4g m/s" % speed.max())
 if a.time != "0":
     raise SystemExit(0)
 dry = int(((fluid[:, 0] > a.water[0] + dx)
