@@ -139,68 +139,60 @@ setEntry "$slope3D" constant/sphProperties dx 0.02
 stillTank "3D slope tank" "$slope3D" --dx 0.02 --layers 4 --width 0.1 \
     --slope 0.3 30
 
-# The laws, with surface particles and packing: threads, restart, ranks
+# The laws, with surface particles and packing: threads, restart, ranks.
+# lawCase NAME END INTERVAL [3D]: the slope tank (in 3D with a fourth
+# argument) to END, written every INTERVAL
 lawCase()
 {
     local case
-    case="$(tankCase "$1" "$slopeVertices" "()" "$slopeBlocks" \
-        "$slopeWallProbes" "$insideProbes" "$2")" || return 1
-    setEntry "$case" system/controlDict writeInterval 0.05
+    if [ -n "$4" ]
+    then
+        case="$(tankCase "$1" "$slope3DVertices" "()" "$slope3DBlocks" \
+            "$slope3DWallProbes" "$slope3DInsideProbes" "$2" \
+            "$slope3DBoundary")" || return 1
+        setEntry "$case" constant/sphProperties dx 0.02
+    else
+        case="$(tankCase "$1" "$slopeVertices" "()" "$slopeBlocks" \
+            "$slopeWallProbes" "$insideProbes" "$2")" || return 1
+    fi
+    setEntry "$case" system/controlDict writeInterval "$3"
     setEntry "$case" system/controlDict writePrecision 17
     echo "$case"
 }
-# sameAt NAME CASE1 CASE2 [TIME]: the restart files at TIME (0.1) the same
+# sameAt NAME CASE1 CASE2 TIME: the restart files at TIME the same
 sameAt()
 {
-    local t="${4:-0.1}"
-    sameFiles "$1" "$2/$t" "$3/$t" 10 \
-        $(cd "$2/$t" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
+    sameFiles "$1" "$2/$4" "$3/$4" 10 \
+        $(cd "$2/$4" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
             uniform/sphState)
 }
-one="$(lawCase slopeThreads1 0.1)" || exit 1
-two="$(lawCase slopeThreads2 0.1)" || exit 1
-OMP_NUM_THREADS=1 runSolver "$one"
-OMP_NUM_THREADS=2 runSolver "$two"
-sameAt "slope tank: 1 and 2 threads give identical files" "$one" "$two"
-
-restarted="$(lawCase slopeRestart 0.05)" || exit 1
+# threadsAndRanks NAME END INTERVAL [3D]: 1 and 2 threads give the same
+# files, 2 ranks (split across the slope) the same particles; the 1-thread
+# run is left in $serial
+threadsAndRanks()
+{
+    local tag="slope$4" two ranks
+    serial="$(lawCase "${tag}Threads1" "$2" "$3" $4)" || return 1
+    two="$(lawCase "${tag}Threads2" "$2" "$3" $4)" || return 1
+    OMP_NUM_THREADS=1 runSolver "$serial"
+    OMP_NUM_THREADS=2 runSolver "$two"
+    sameAt "$1: 1 and 2 threads give identical files" "$serial" "$two" "$2"
+    ranks="$(lawCase "${tag}Ranks2" "$2" "$3" $4)" || return 1
+    decompose "$ranks" simple 2
+    OMP_NUM_THREADS=1 runParallel "$ranks" 2
+    runChecker "$1 on 2 ranks" "$testLib/checkSameParticles.py" \
+        "$1: 2 ranks (split across the slope) equal the serial run" \
+        "$serial" "$ranks" "$2"
+}
+threadsAndRanks "slope tank" 0.1 0.05 || exit 1
+restarted="$(lawCase slopeRestart 0.05 0.05)" || exit 1
 runSolver "$restarted"
 setEntry "$restarted" system/controlDict startFrom latestTime
 setEntry "$restarted" system/controlDict endTime 0.1
 runSolver "$restarted"
 sameAt "slope tank: a restart at 0.05 s equals the uninterrupted run" \
-    "$one" "$restarted"
+    "$serial" "$restarted" 0.1
 
-ranks="$(lawCase slopeRanks2 0.1)" || exit 1
-decompose "$ranks" simple 2
-OMP_NUM_THREADS=1 runParallel "$ranks" 2
-runChecker "slope tank on 2 ranks" "$testLib/checkSameParticles.py" \
-    "slope tank: 2 ranks (split across the slope) equal the serial run" \
-    "$one" "$ranks" 0.1
-
-# The 3D slope's plane on 2 threads and 2 ranks (each rank gathers every
-# rank's wall faces, so its surface particles are the serial run's), to
-# 0.04 s
-lawCase3D()
-{
-    local case
-    case="$(tankCase "$1" "$slope3DVertices" "()" "$slope3DBlocks" \
-        "$slope3DWallProbes" "$slope3DInsideProbes" 0.04 \
-        "$slope3DBoundary")" || return 1
-    setEntry "$case" constant/sphProperties dx 0.02
-    setEntry "$case" system/controlDict writeInterval 0.02
-    setEntry "$case" system/controlDict writePrecision 17
-    echo "$case"
-}
-one3D="$(lawCase3D slope3DThreads1)" || exit 1
-two3D="$(lawCase3D slope3DThreads2)" || exit 1
-OMP_NUM_THREADS=1 runSolver "$one3D"
-OMP_NUM_THREADS=2 runSolver "$two3D"
-sameAt "3D slope tank: 1 and 2 threads give identical files" \
-    "$one3D" "$two3D" 0.04
-ranks3D="$(lawCase3D slope3DRanks2)" || exit 1
-decompose "$ranks3D" simple 2
-OMP_NUM_THREADS=1 runParallel "$ranks3D" 2
-runChecker "3D slope tank on 2 ranks" "$testLib/checkSameParticles.py" \
-    "3D slope tank: 2 ranks (split across the slope) equal the serial run" \
-    "$one3D" "$ranks3D" 0.04
+# The 3D slope's plane (each rank gathers every rank's wall faces, so its
+# surface particles are the serial run's), to 0.04 s
+threadsAndRanks "3D slope tank" 0.04 0.02 3D || exit 1
