@@ -19,7 +19,9 @@
 #include "sphKernelTypes.H"
 #include "sphSpsStress.H"
 #include "mathematicalConstants.H"
+#include "sphLinearFit.H"
 #include <omp.h>
+#include <fenv.h>
 
 using namespace Foam;
 
@@ -320,6 +322,32 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
     REQUIRE(sphWallPressure::atWall(*d, point(8*dx, 0, 0), p));
     INFO("dbc: " << p << " Pa");
     CHECK(mag(p/500 - 1) < 0.02);
+}
+
+
+TEST_CASE("the linear fit falls back to Shepard on a few collinear neighbours", "[boundary][fit]")
+{
+    // Two neighbours on a line through the fit point: the moment matrix
+    // is singular. Floating point exceptions are trapped here as sphFoam
+    // traps them (FOAM_SIGFPE): the fallback raises none. (The 3D slope
+    // tank of inclinedWalls.sh stopped on one at its first step before
+    // the fit refused near-singular matrices by their determinant.)
+    const scalar h = 0.0141;
+    for (const label emptyDir : {label(-1), label(2)})
+    {
+        sphLinearFit fit(h, emptyDir);
+        fit.add(vector(0.3*h, 0.1*h, 0), 0.004, 900);
+        fit.add(vector(0.6*h, 0.2*h, 0), 0.008, 600);
+        const int trapped = FE_OVERFLOW | FE_DIVBYZERO | FE_INVALID;
+        const int before = fegetexcept();
+        feenableexcept(trapped);
+        const sphLinearFit::result r = fit.solve(0.001, 1e-3, 0);
+        fedisableexcept(trapped & ~before);
+        INFO("emptyDir " << emptyDir);
+        CHECK(r.type == sphLinearFit::kind::shepard);
+        CHECK(r.value == Approx((0.004*900 + 0.008*600)/0.012));
+        CHECK(mag(r.gradient) == 0);
+    }
 }
 
 
