@@ -145,10 +145,12 @@ private:
     {
         // A determinant this small against the entries' scale is that of
         // a singular matrix (a few collinear neighbours), whose inverse
-        // would overflow; a regular one with rcond >= minRcond is far above
+        // would overflow; a regular one with rcond >= minRcond is far above.
+        // The moment matrix is positive semi-definite: its largest entry
+        // is on the diagonal
         Matrix inv;
         bool invertible = false;
-        const scalar scale = A.cwiseAbs().maxCoeff();
+        const scalar scale = A.diagonal().maxCoeff();
         A.computeInverseWithCheck
         (
             inv, invertible, 1e-14*std::pow(scale, scalar(A.rows()))

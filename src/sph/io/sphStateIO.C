@@ -124,7 +124,8 @@ Foam::label Foam::sphStateIO::writeCloud
         if (celli < 0 && seed >= 0)
         {
             // The walk from the seed's cell can stop short of a point inside
-            // (seen along an inclined wall's skewed cells): the octree then
+            // (seen along an inclined wall's skewed cells): search the
+            // octree instead
             celli = search.findCell(p);
         }
         if (celli < 0)

@@ -272,7 +272,9 @@ void Foam::sphWallSurface::followPlanes
         }
     }
 
-    // The faces as triangles, for the nearest wall of any point
+    // The faces as triangles, for the nearest wall of any point, with
+    // the plane (-1: none) and the patch of each
+    DynamicList<label> patchOfTri;
     {
         List<labelledTri> tris;
         DynamicList<labelledTri> all;
@@ -288,23 +290,13 @@ void Foam::sphWallSurface::followPlanes
                     labelledTri(f.start, f.start + j, f.start + j + 1, 0)
                 );
                 planeOfTri.append(pi);
+                patchOfTri.append(f.patch);
             }
         }
         tris.transfer(all);
         planeOf_.transfer(planeOfTri);
         faces_.reset(new triSurface(tris, facePoints));
         faceSearch_.reset(new triSurfaceSearch(faces_()));
-    }
-    labelList patchOfTri(planeOf_.size());
-    {
-        label t = 0;
-        forAll(faces, fi)
-        {
-            for (label j = 1; j + 1 < faces[fi].size; ++j)
-            {
-                patchOfTri[t++] = faces[fi].patch;
-            }
-        }
     }
     // Lattice points behind a plane lie up to nLayers dx along each axis
     // from the wall
