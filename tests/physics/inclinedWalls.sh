@@ -15,9 +15,9 @@
 # (0.1 m wide, dx = 2 cm): the slope a plane of surface particles, the
 # same checks where the water above a probe is at least 10 dx deep. Laws
 # on the slope, to 0.1 s: 1 and 2 threads, a restart and 2 MPI ranks give
-# the same particles bit for bit; in 3D, to 0.04 s, threads and ranks.
+# the same particles bit for bit; in 3D the same to 0.04 s.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 38
+plan 39
 
 # tankCase NAME VERTICES EDGES BLOCKS WALLPROBES INSIDEPROBES END
 # [BOUNDARY]: the still-water case with its mesh and probes replaced;
@@ -166,17 +166,24 @@ sameAt()
         $(cd "$2/$4" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
             uniform/sphState)
 }
-# threadsAndRanks NAME END INTERVAL [3D]: 1 and 2 threads give the same
-# files, 2 ranks (split across the slope) the same particles; the 1-thread
-# run is left in $serial
-threadsAndRanks()
+# laws NAME END INTERVAL [3D]: 1 and 2 threads give the same files, a
+# restart at INTERVAL the uninterrupted run's, 2 ranks (split across the
+# slope) the same particles
+laws()
 {
-    local tag="slope$4" two ranks
+    local tag="slope$4" serial two restarted ranks
     serial="$(lawCase "${tag}Threads1" "$2" "$3" $4)" || return 1
     two="$(lawCase "${tag}Threads2" "$2" "$3" $4)" || return 1
     OMP_NUM_THREADS=1 runSolver "$serial"
     OMP_NUM_THREADS=2 runSolver "$two"
     sameAt "$1: 1 and 2 threads give identical files" "$serial" "$two" "$2"
+    restarted="$(lawCase "${tag}Restart" "$3" "$3" $4)" || return 1
+    runSolver "$restarted"
+    setEntry "$restarted" system/controlDict startFrom latestTime
+    setEntry "$restarted" system/controlDict endTime "$2"
+    runSolver "$restarted"
+    sameAt "$1: a restart at $3 s equals the uninterrupted run" \
+        "$serial" "$restarted" "$2"
     ranks="$(lawCase "${tag}Ranks2" "$2" "$3" $4)" || return 1
     decompose "$ranks" simple 2
     OMP_NUM_THREADS=1 runParallel "$ranks" 2
@@ -184,15 +191,8 @@ threadsAndRanks()
         "$1: 2 ranks (split across the slope) equal the serial run" \
         "$serial" "$ranks" "$2"
 }
-threadsAndRanks "slope tank" 0.1 0.05 || exit 1
-restarted="$(lawCase slopeRestart 0.05 0.05)" || exit 1
-runSolver "$restarted"
-setEntry "$restarted" system/controlDict startFrom latestTime
-setEntry "$restarted" system/controlDict endTime 0.1
-runSolver "$restarted"
-sameAt "slope tank: a restart at 0.05 s equals the uninterrupted run" \
-    "$serial" "$restarted" 0.1
+laws "slope tank" 0.1 0.05 || exit 1
 
 # The 3D slope's plane (each rank gathers every rank's wall faces, so its
 # surface particles are the serial run's), to 0.04 s
-threadsAndRanks "3D slope tank" 0.04 0.02 3D || exit 1
+laws "3D slope tank" 0.04 0.02 3D || exit 1
