@@ -40,18 +40,21 @@ public:
 
     cubicSpline(const label nDims, const scalar h);
 
-    // Branch-free (selects, not jumps), so that the vectorised pair loop
-    // can take them; zero for q >= 2. T is double, or float in the pair
-    // loop.
+    // Branch-free: each piece is computed on every lane of the vectorised
+    // pair loop (also its padding far away, so their arguments are clipped
+    // to keep them finite) and then selected; zero for q >= 2. T is
+    // double, or float in the pair loop.
 
     template<class T, class = ifFloating<T>>
     inline T value(const T r) const
     {
         const T q = r*T(invH_);
-        const T t = T(2) - q;
+        const T qi = q < T(1) ? q : T(1);
+        const T t1 = T(2) - q;
+        const T t = t1 > T(0) ? t1 : T(0);
         const T outer = T(0.25)*T(aD_)*t*t*t;
-        const T inner = T(aD_)*(T(1) - q*q*(T(1.5) - T(0.75)*q));
-        return q < T(1) ? inner : (q < T(2) ? outer : T(0));
+        const T inner = T(aD_)*(T(1) - qi*qi*(T(1.5) - T(0.75)*qi));
+        return q < T(1) ? inner : outer;
     }
 
     //- Scale the gradient (not W) by f
@@ -65,12 +68,15 @@ public:
     inline T gradFactor(const T r) const
     {
         const T q = r*T(invH_);
+        const T qi = q < T(1) ? q : T(1);
         const T invH2 = T(invH_)*T(invH_);
-        const T t = T(2) - q;
-        // q >= 1 in the outer branch, so the division is safe where used
-        const T outer = T(-0.75)*T(aDGrad_)*t*t/(q < T(1) ? T(1) : q)*invH2;
-        const T inner = T(aDGrad_)*(T(-3) + T(2.25)*q)*invH2;
-        return q < T(1) ? inner : (q < T(2) ? outer : T(0));
+        const T t1 = T(2) - q;
+        const T t = t1 > T(0) ? t1 : T(0);
+        // Divided by q where q >= 1 (q = 0 on the particle itself)
+        const T outer = T(-0.75)*T(aDGrad_)*t*t/(T(1) - qi + q)*invH2;
+        const T inner = T(aDGrad_)*(T(-3) + T(2.25)*qi)*invH2;
+        // (-0 from q >= 2, which adds nothing to any sum)
+        return q < T(1) ? inner : outer;
     }
 };
 
