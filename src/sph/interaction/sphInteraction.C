@@ -230,6 +230,26 @@ void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
 }
 
 
+Foam::string Foam::sphInteraction::pairLoopBuild()
+{
+    #if defined(__AVX512F__)
+    const char* isa = "AVX-512";
+    #elif defined(__AVX2__)
+    const char* isa = "AVX2";
+    #elif defined(__AVX__)
+    const char* isa = "AVX";
+    #elif defined(__SSE2__)
+    const char* isa = "SSE2";
+    #else
+    const char* isa = "no vector extension named";
+    #endif
+    return
+        string(sizeof(pairScalar) == sizeof(float) ? "single" : "double")
+      + " precision, " + Foam::name(sphPairArrays::lanes) + " lanes, "
+      + isa;
+}
+
+
 void Foam::sphInteraction::boundaryForces
 (
     const sphSystem& s,

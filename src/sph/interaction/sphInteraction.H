@@ -31,6 +31,11 @@ namespace sphInteraction
 //- Rates of every particle and the time-step limits (rates sized)
 void computeRates(const sphSystem& s, sphRates& rates);
 
+//- What the pair loop was built for: its precision, lanes per block and
+//  the widest vector instructions the compiler was allowed (the build's
+//  -march), for the performance report
+string pairLoopBuild();
+
 //- Force of the fluid on each boundary particle (pressure and artificial
 //  viscosity, the reaction of the symmetric form)
 void boundaryForces(const sphSystem& s, vectorField& force);
