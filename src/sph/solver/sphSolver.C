@@ -965,8 +965,8 @@ void Foam::sphSolver::reportPerformance() const
         << "    ranks                   " << Pstream::nProcs() << nl
         << "    threads                 " << nThreads
         << (Pstream::parRun() ? " per rank" : "") << nl
-        << "    pair loop               " << sphInteraction::pairLoopBuild().c_str()
-        << nl
+        << "    pair loop               "
+        << sphInteraction::pairLoopBuild().c_str() << nl
         << "    fluid particles         " << nF << nl
         << "    boundary particles      " << nB << nl;
     if (Pstream::parRun())

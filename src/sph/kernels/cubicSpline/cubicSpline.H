@@ -72,7 +72,8 @@ public:
         const T invH2 = T(invH_)*T(invH_);
         const T t1 = T(2) - q;
         const T t = t1 > T(0) ? t1 : T(0);
-        // Divided by q where q >= 1 (q = 0 on the particle itself)
+        // 1 - qi + q is q where q >= 1, near 1 below (q = 0 on the
+        // particle itself): a divisor without a select
         const T outer = T(-0.75)*T(aDGrad_)*t*t/(T(1) - qi + q)*invH2;
         const T inner = T(aDGrad_)*(T(-3) + T(2.25)*qi)*invH2;
         // (-0 from q >= 2, which adds nothing to any sum)
