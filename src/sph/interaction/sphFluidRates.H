@@ -333,14 +333,18 @@ void fluidRates
     }
 
     constexpr label L = sphPairArrays::lanes;
-    scalar dtForce = GREAT;
-    scalar dtViscous = GREAT;
+    // The time step limits from the largest |a|^2 and c + mu (the same
+    // bits as the smallest sqrt(h/|a|) and h/(c + mu): square roots and
+    // quotients are rounded monotonically), without two roots and two
+    // divisions per particle
+    scalar maxMagSqrA = 0;
+    scalar maxSignal = 0;
 
     // Dynamic chunks: the cost per particle varies (walls, free surface)
     // and so may the cores' speed; each particle's sums are its own, so
     // the schedule does not change a bit
     #pragma omp parallel for schedule(dynamic, 128) \
-        reduction(min:dtForce) reduction(min:dtViscous)
+        reduction(max:maxMagSqrA) reduction(max:maxSignal)
     for (label i = 0; i < nF; ++i)
     {
         if (F.halo[i])
@@ -464,16 +468,13 @@ void fluidRates
             rates.diffusionDiagonal[i] = diagi;
         }
 
-        const scalar magA = mag(a);
-        if (magA > 0)
-        {
-            dtForce = min(dtForce, std::sqrt(h/magA));
-        }
-        dtViscous = min(dtViscous, h/(ci + maxMui));
+        maxMagSqrA = max(maxMagSqrA, magSqr(a));
+        maxSignal = max(maxSignal, ci + maxMui);
     }
 
-    rates.dtForce = dtForce;
-    rates.dtViscous = dtViscous;
+    rates.dtForce =
+        maxMagSqrA > 0 ? std::sqrt(h/std::sqrt(maxMagSqrA)) : GREAT;
+    rates.dtViscous = maxSignal > 0 ? h/maxSignal : GREAT;
 }
 
 } // End namespace sphInteraction
