@@ -6,7 +6,7 @@
 
 #include "sphDensityFilters.H"
 #include "sphKernelTypes.H"
-#include "sphPairWalk.H"
+#include "sphFluidNeighbours.H"
 #include "sphLinearFit.H"
 
 namespace
@@ -28,7 +28,6 @@ void setDensity(Foam::sphParticles& F, const Foam::scalarField& rhoNew)
 void Foam::sphDensityFilters::shepard(sphSystem& s)
 {
     sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
     const label nF = F.size();
     scalarField rhoNew(nF);
 
@@ -53,20 +52,16 @@ void Foam::sphDensityFilters::shepard(sphSystem& s)
                     den += mj/rhoj*w;
                 };
 
-                forPairsWithin
+                forFluidNeighbours
                 (
-                    s.fluidCells, F.cell[i], F.r[i], F.r.cdata(), supp2,
-                    [&](const label j, const vector&, const scalar r2)
+                    s, i, supp2,
+                    [&]
+                    (
+                        const sphParticles& P, const label j, const vector&,
+                        const scalar r2
+                    )
                     {
-                        if (j != i) add(r2, F.m[j], F.rho[j]);
-                    }
-                );
-                forPairsWithin
-                (
-                    s.boundaryCells, F.cell[i], F.r[i], B.r.cdata(), supp2,
-                    [&](const label j, const vector&, const scalar r2)
-                    {
-                        add(r2, B.m[j], B.rho[j]);
+                        if (&P != &F || j != i) add(r2, P.m[j], P.rho[j]);
                     }
                 );
                 rhoNew[i] = num/den;
@@ -81,7 +76,6 @@ void Foam::sphDensityFilters::shepard(sphSystem& s)
 void Foam::sphDensityFilters::mls(sphSystem& s)
 {
     sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
     const label nF = F.size();
     scalarField rhoNew(nF);
 
@@ -104,20 +98,16 @@ void Foam::sphDensityFilters::mls(sphSystem& s)
                 {
                     fit.add(-d, mj/rhoj*K.value(std::sqrt(r2)), rhoj);
                 };
-                forPairsWithin
+                forFluidNeighbours
                 (
-                    s.fluidCells, F.cell[i], F.r[i], F.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
+                    s, i, supp2,
+                    [&]
+                    (
+                        const sphParticles& P, const label j, const vector& d,
+                        const scalar r2
+                    )
                     {
-                        add(d, r2, F.m[j], F.rho[j]);
-                    }
-                );
-                forPairsWithin
-                (
-                    s.boundaryCells, F.cell[i], F.r[i], B.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
-                    {
-                        add(d, r2, B.m[j], B.rho[j]);
+                        add(d, r2, P.m[j], P.rho[j]);
                     }
                 );
                 rhoNew[i] = fit.solve(0, 1e-3, F.rho[i]).value;

@@ -6,6 +6,7 @@
 
 #include "sphInteraction.H"
 #include "sphFluidRates.H"
+#include "sphFluidNeighbours.H"
 #include "sphKernelTypes.H"
 #include "sphSpsStress.H"
 #include "ListOps.H"
@@ -340,7 +341,6 @@ void Foam::sphInteraction::kernelSums
 )
 {
     const sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
     const label nF = F.size();
 
     sumW.setSize(nF);
@@ -373,20 +373,16 @@ void Foam::sphInteraction::kernelSums
                     if (r2 > 0) nn += 1;
                 };
 
-                forPairsWithin
+                forFluidNeighbours
                 (
-                    s.fluidCells, F.cell[i], F.r[i], F.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
+                    s, i, supp2,
+                    [&]
+                    (
+                        const sphParticles& P, const label j, const vector& d,
+                        const scalar r2
+                    )
                     {
-                        add(d, r2, F.m[j]/F.rho[j]);
-                    }
-                );
-                forPairsWithin
-                (
-                    s.boundaryCells, F.cell[i], F.r[i], B.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
-                    {
-                        add(d, r2, B.m[j]/B.rho[j]);
+                        add(d, r2, P.m[j]/P.rho[j]);
                     }
                 );
 

@@ -6,7 +6,7 @@
 
 #include "sphKernelGradientCorrection.H"
 #include "sphKernelTypes.H"
-#include "sphPairWalk.H"
+#include "sphFluidNeighbours.H"
 #include <Eigen/Dense>
 
 void Foam::sphKernelGradientCorrection::update
@@ -16,7 +16,6 @@ void Foam::sphKernelGradientCorrection::update
 )
 {
     const sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
     const label nF = F.size();
     Linv.setSize(nF);
     const label emptyDir = s.emptyDir;
@@ -41,20 +40,16 @@ void Foam::sphKernelGradientCorrection::update
                     const Eigen::Vector3d e(d.x(), d.y(), d.z());
                     L.noalias() += w*(e*e.transpose());
                 };
-                forPairsWithin
+                forFluidNeighbours
                 (
-                    s.fluidCells, F.cell[i], F.r[i], F.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
+                    s, i, supp2,
+                    [&]
+                    (
+                        const sphParticles& P, const label j, const vector& d,
+                        const scalar r2
+                    )
                     {
-                        add(d, r2, F.m[j]/F.rho[j]);
-                    }
-                );
-                forPairsWithin
-                (
-                    s.boundaryCells, F.cell[i], F.r[i], B.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
-                    {
-                        add(d, r2, B.m[j]/B.rho[j]);
+                        add(d, r2, P.m[j]/P.rho[j]);
                     }
                 );
                 if (emptyDir >= 0)

@@ -6,7 +6,7 @@
 
 #include "sphSpsStress.H"
 #include "sphKernelTypes.H"
-#include "sphPairWalk.H"
+#include "sphFluidNeighbours.H"
 
 void Foam::sphSpsStress::update
 (
@@ -15,7 +15,6 @@ void Foam::sphSpsStress::update
 )
 {
     const sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
     const label nF = F.size();
     tauOverRho2.setSize(nF);
 
@@ -44,20 +43,21 @@ void Foam::sphSpsStress::update
                     const scalar fac = K.gradFactor(std::sqrt(r2));
                     gradU += (Vj*fac)*((uj - ui)*d);
                 };
-                forPairsWithin
+                forFluidNeighbours
                 (
-                    s.fluidCells, F.cell[i], F.r[i], F.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
+                    s, i, supp2,
+                    [&]
+                    (
+                        const sphParticles& P, const label j, const vector& d,
+                        const scalar r2
+                    )
                     {
-                        add(d, r2, F.m[j]/F.rho[j], F.u[j]);
-                    }
-                );
-                forPairsWithin
-                (
-                    s.boundaryCells, F.cell[i], F.r[i], B.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
-                    {
-                        add(d, r2, B.m[j]/B.rho[j], Zero);
+                        // The boundary particles at rest
+                        add
+                        (
+                            d, r2, P.m[j]/P.rho[j],
+                            &P == &F ? P.u[j] : vector(Zero)
+                        );
                     }
                 );
 
