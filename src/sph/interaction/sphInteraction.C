@@ -363,16 +363,6 @@ void Foam::sphInteraction::kernelSums
                 tensor mom(Zero);
                 scalar nn = 0;
 
-                auto add = [&](const vector& d, const scalar r2, const scalar Vj)
-                {
-                    const scalar r = std::sqrt(r2);
-                    w += Vj*K.value(r);
-                    const vector grad = K.gradFactor(r)*d;
-                    gw += Vj*grad;
-                    mom += Vj*((-d)*grad);
-                    if (r2 > 0) nn += 1;
-                };
-
                 forFluidNeighbours
                 (
                     s, i, supp2,
@@ -382,7 +372,13 @@ void Foam::sphInteraction::kernelSums
                         const scalar r2
                     )
                     {
-                        add(d, r2, P.m[j]/P.rho[j]);
+                        const scalar Vj = P.m[j]/P.rho[j];
+                        const scalar r = std::sqrt(r2);
+                        w += Vj*K.value(r);
+                        const vector grad = K.gradFactor(r)*d;
+                        gw += Vj*grad;
+                        mom += Vj*((-d)*grad);
+                        if (r2 > 0) nn += 1;
                     }
                 );
 

@@ -33,13 +33,6 @@ void Foam::sphKernelGradientCorrection::update
             for (label i = 0; i < nF; ++i)
             {
                 Eigen::Matrix3d L(Eigen::Matrix3d::Zero());
-                auto add = [&](const vector& d, const scalar r2, const scalar Vj)
-                {
-                    // (r_j - r_i) (x) grad_i W_ij = -fac d d^T
-                    const scalar w = -Vj*K.gradFactor(std::sqrt(r2));
-                    const Eigen::Vector3d e(d.x(), d.y(), d.z());
-                    L.noalias() += w*(e*e.transpose());
-                };
                 forFluidNeighbours
                 (
                     s, i, supp2,
@@ -49,7 +42,11 @@ void Foam::sphKernelGradientCorrection::update
                         const scalar r2
                     )
                     {
-                        add(d, r2, P.m[j]/P.rho[j]);
+                        // (r_j - r_i) (x) grad_i W_ij = -fac d d^T
+                        const scalar w =
+                            -P.m[j]/P.rho[j]*K.gradFactor(std::sqrt(r2));
+                        const Eigen::Vector3d e(d.x(), d.y(), d.z());
+                        L.noalias() += w*(e*e.transpose());
                     }
                 );
                 if (emptyDir >= 0)
