@@ -238,6 +238,47 @@ TEST_CASE("the corrected kernel gradient is exact for linear fields, next to a w
 }
 
 
+TEST_CASE("the corrected gradient leaves the density diffusion weights as they are", "[correction][diffusion]")
+{
+    // A jittered block with a wall below and a free surface above, where
+    // L_i is far from I: the weights (their sum per particle, the Verlet
+    // step's diagonal) take the uncorrected gradient, docs/method.md 5a
+    scalarField diagonal[2];
+    scalar worstL = 0;
+    label k = 0;
+    for (const word mode : {"off", "on"})
+    {
+        const dictionary dict
+        (
+            sphTest::settings
+            (
+                "dx 0.01; densityDiffusion molteni; kernelGradientCorrection "
+              + mode + ";"
+            )
+        );
+        const sphParameters params(dict);
+        autoPtr<sphSystem> s = makeSystem(params, wallBlock(12, 0.4));
+        s->prepare();
+        forAll(s->Linv, i)
+        {
+            worstL = max(worstL, mag(s->Linv[i] - tensor::I));
+        }
+        sphRates rates;
+        s->computeRates(rates);
+        diagonal[k++] = rates.diffusionDiagonal;
+    }
+    REQUIRE(diagonal[0].size() == diagonal[1].size());
+    INFO("largest |L^-1 - I| " << worstL);
+    CHECK(worstL > 0.5);
+    CHECK(min(diagonal[0]) > 0);
+    CHECK
+    (
+        max(mag(diagonal[1] - diagonal[0]))
+     <= sphTest::pairTolerance*max(diagonal[0])
+    );
+}
+
+
 //- A wallBlock whose fluid has the pressure pressure(r), as a prepared
 //  system with the given settings
 template<class Pressure>

@@ -208,6 +208,13 @@ inline void addBlock
                 S.mb[l] += mj;
             }
         }
+        // r_ij . grad W of the Laplacian-form terms (density diffusion,
+        // laminar viscosity) from the uncorrected gradient: L_i^-1 (positive
+        // definite) keeps its sign but, next to the free surface where L_i
+        // is nearly singular, multiplies it by up to 1/lambda_min(L_i),
+        // beyond what an explicit step of a diffusive term allows
+        // (docs/method.md 5a)
+        const T dDotGradW = threeD ? dx*gx + dy*gy + dz*gz : dx*gx + dy*gy;
         if constexpr (Corrected && !threeD)
         {
             const T cx = Lxx*gx + Lxy*gy;
@@ -224,7 +231,6 @@ inline void addBlock
             gy = cy;
             gz = cz;
         }
-        const T dDotGradW = threeD ? dx*gx + dy*gy + dz*gz : dx*gx + dy*gy;
 
         T dr = threeD ? mj*(wx*gx + wy*gy + wz*gz) : mj*(wx*gx + wy*gy);
         const T mt = mj*term;
