@@ -77,11 +77,15 @@ foamDictionary -entry internalField -set "uniform 0" "$c/0/alpha.water" \
 expectFailure "bad input: no water in alpha.water" "$c" \
     "No water" "alpha.water" "setFields"
 
+# Walls of type patch whose velocity is not a wall's either (a patch with
+# noSlip on U is a wall, as in OpenFOAM's sloshingTank2D)
 c="$(variant noWall)"
 sed -i 's/type wall;/type patch;/' "$c/system/blockMeshDict"
 blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
+foamDictionary -entry boundaryField/walls/type -set zeroGradient "$c/0/U" \
+    > /dev/null
 expectFailure "bad input: no wall patch" "$c" \
-    "No patch of type wall" "walls" "type wall"
+    "No wall patch" "walls" "type wall" "noSlip"
 
 c="$(variant restartWithoutCloud)"
 mkdir -p "$c/0.5"

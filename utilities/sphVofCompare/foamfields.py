@@ -1,6 +1,7 @@
 # sphFoam: weakly compressible SPH on OpenFOAM cases
 # SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 """Read OpenFOAM ascii IOFields (lagrangian cloud fields) for the tests."""
+import gzip
 import os
 import re
 
@@ -8,8 +9,13 @@ _VEC = re.compile(r"\(\s*([^()\s]+)\s+([^()\s]+)\s+([^()\s]+)\s*\)")
 
 
 def _body(path):
-    with open(path) as f:
-        text = f.read()
+    # A case written with writeCompression on has path.gz instead
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        with gzip.open(path + ".gz", "rt") as f:
+            text = f.read()
+    else:
+        with open(path) as f:
+            text = f.read()
     text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
     text = re.sub(r"//[^\n]*", "", text)
     text = re.sub(r"FoamFile\s*\{[^}]*\}", "", text, flags=re.S)

@@ -10,7 +10,7 @@
 #include "sphInteraction.H"
 #include "sphSampling.H"
 #include "functionObjectTools.H"
-#include "wallPolyPatch.H"
+#include "sphWallPatches.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -64,17 +64,15 @@ bool Foam::functionObjects::sphWallForce::read(const dictionary& dict)
             patches_.insert(mesh_.boundaryMesh().size() + k);
         }
     }
+    const boolList walls(sphWallPatches::select(mesh_));
     for (const label patchi : patches_)
     {
-        if
-        (
-            patchi < mesh_.boundaryMesh().size()
-         && !isA<wallPolyPatch>(mesh_.boundaryMesh()[patchi])
-        )
+        if (patchi < mesh_.boundaryMesh().size() && !walls[patchi])
         {
             FatalIOErrorInFunction(dict)
                 << "Patch " << mesh_.boundaryMesh()[patchi].name() << " is not"
-                << " of type wall: only walls have boundary particles"
+                << " a wall (type wall, or a wall condition on U): only walls"
+                << " have boundary particles"
                 << exit(FatalIOError);
         }
     }

@@ -74,6 +74,7 @@ void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
     sphParticles& B = s.boundary;
     const label nB = B.size();
     const scalar rho0 = s.eos.rho0();
+    const bool moving = B.uWall.size() == nB;
 
     withKernel
     (
@@ -97,9 +98,18 @@ void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
                 // The fluid's velocity onto the wall mirrored: a particle
                 // moving onto it meets its image moving against it (no
                 // penetration); moving away, and tangentially, the wall
-                // stays at rest
+                // keeps its own velocity (English et al. 2021, relative to
+                // a moving wall)
                 const vector n = normalised(ghost - B.r[i]);
-                B.u[i] = -min(uGhost & n, scalar(0))*n;
+                if (moving)
+                {
+                    const vector& uw = B.uWall[i];
+                    B.u[i] = uw - min((uGhost - uw) & n, scalar(0))*n;
+                }
+                else
+                {
+                    B.u[i] = -min(uGhost & n, scalar(0))*n;
+                }
             }
         }
     );

@@ -81,8 +81,8 @@ struct laneSums
 //- The pairs of particle I with the block j0 .. j0 + L - 1 of P: the
 //  neighbours before jEnd within the support; any other lane adds zero
 //  (its mass masked). Fluid pairs (FluidPair) add density diffusion, XSPH
-//  and the SPS stress; boundary particles are at rest in the momentum
-//  equation and move with their u in continuity. Components are plain
+//  and the SPS stress; boundary particles move with their wall's velocity
+//  in the momentum equation and with their u in continuity. Components are plain
 //  scalars: the compiler vectorises this loop only without OpenFOAM's
 //  vector objects in it. Dims 2: a case whose empty direction is z (all
 //  particles in one plane, u_z = 0), and the z terms are left out, not
@@ -131,6 +131,9 @@ inline void addBlock
     const T* __restrict__ prP = P.pOverRho2.cdata();
     const T* __restrict__ cP = P.c.cdata();
     const T* __restrict__ mP = P.m.cdata();
+    const T* __restrict__ uwx = FluidPair ? nullptr : P.uwx.cdata();
+    const T* __restrict__ uwy = FluidPair ? nullptr : P.uwy.cdata();
+    const T* __restrict__ uwz = FluidPair ? nullptr : P.uwz.cdata();
     const T* __restrict__ tXX = sps ? P.tau[0].cdata() : nullptr;
     const T* __restrict__ tXY = sps ? P.tau[1].cdata() : nullptr;
     const T* __restrict__ tXZ = sps ? P.tau[2].cdata() : nullptr;
@@ -173,13 +176,18 @@ inline void addBlock
         const T r = std::sqrt(r2);
         const T fac = K.gradFactor(r);
 
-        // v_ij (u); a boundary particle is at rest in the momentum
-        // equation and moves with its u in continuity (w)
+        // v_ij (u); a boundary particle moves with its wall in the
+        // momentum equation and with its u in continuity (w). A still
+        // wall's zero velocity leaves u_i's bits as they are
         const T wx = uix - ux[j], wy = uiy - uy[j];
         const T wz = threeD ? uiz - uz[j] : T(0);
-        const T uijx = FluidPair ? wx : uix;
-        const T uijy = FluidPair ? wy : uiy;
-        const T uijz = FluidPair ? wz : uiz;
+        T uijx = wx, uijy = wy, uijz = wz;
+        if constexpr (!FluidPair)
+        {
+            uijx = uix - uwx[j];
+            uijy = uiy - uwy[j];
+            uijz = threeD ? uiz - uwz[j] : uiz;
+        }
         const T vr =
             threeD ? uijx*dx + uijy*dy + uijz*dz : uijx*dx + uijy*dy;
 

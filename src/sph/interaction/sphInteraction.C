@@ -158,8 +158,9 @@ void withViscosity(const sphSystem& s, const Kernel& K, sphRates& rates)
 }
 
 
-//- Density rate of the dynamic boundary particles: a fixed wall, so
-//  v_ij = -v_j; boundary-boundary pairs contribute nothing
+//- Density rate of the dynamic boundary particles, v_ij = u_i - v_j with
+//  the boundary particle's u (its wall's velocity); boundary-boundary
+//  pairs contribute nothing
 template<class Kernel>
 void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
 {
@@ -168,6 +169,7 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
     const vector* __restrict__ uF = s.fluid.u.cdata();
     const scalar* __restrict__ mF = s.fluid.m.cdata();
     const vector* __restrict__ rB = s.boundary.r.cdata();
+    const vector* __restrict__ uB = s.boundary.u.cdata();
     const label nB = s.boundary.size();
 
     // Dynamic chunks: only the wet boundary particles have work, and they
@@ -188,7 +190,8 @@ void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
             s.fluidCells, s.boundary.cell[i], rB[i], rF, supp2,
             [&](const label j, const vector& d, const scalar r2)
             {
-                drho -= mF[j]*(uF[j] & d)*K.gradFactor(std::sqrt(r2));
+                // For a still wall (u_i = 0) the same bits as -(v_j . d)
+                drho += mF[j]*((uB[i] - uF[j]) & d)*K.gradFactor(std::sqrt(r2));
             }
         );
         rates.drhodtBoundary[i] = drho;
@@ -204,6 +207,7 @@ void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
     const point& origin = s.fluidCells.origin();
     rates.fluidArrays.set(s.fluid, s.eos.rho0(), origin);
     rates.boundaryArrays.set(s.boundary, s.eos.rho0(), origin);
+    rates.boundaryArrays.setWallVelocity(s.boundary);
     withKernel
     (
         s.kernel(),
@@ -282,6 +286,7 @@ void Foam::sphInteraction::boundaryForces
                 s.models.kernelCorrection.active()
              && s.Linv.size() == F.size();
             const tensorField& Linv = s.Linv;
+            const bool moving = B.uWall.size() == B.size();
 
             #pragma omp parallel for schedule(static)
             for (label k = 0; k < n; ++k)
@@ -296,8 +301,11 @@ void Foam::sphInteraction::boundaryForces
                     {
                         if (r2 > 0)
                         {
-                            // v_ij = -v_j for a fixed wall
-                            const scalar vr = -(F.u[j] & d);
+                            // v_ij = u_wall - v_j (-v_j for a still wall)
+                            const scalar vr =
+                                moving
+                              ? ((B.uWall[i] - F.u[j]) & d)
+                              : -(F.u[j] & d);
                             const scalar term =
                                 B.pOverRho2[i] + F.pOverRho2[j]
                               + visc.scalarTerm

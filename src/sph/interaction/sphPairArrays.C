@@ -48,6 +48,31 @@ void Foam::sphPairArrays::set
 }
 
 
+void Foam::sphPairArrays::setWallVelocity(const sphParticles& B)
+{
+    const label n = B.size();
+    const label nPad = n + lanes;
+    const bool moving = B.uWall.size() == n;
+    if (!moving && uwx.size() == nPad)
+    {
+        // Still walls: zero from the last call
+        return;
+    }
+    uwx.setSize(nPad);
+    uwy.setSize(nPad);
+    uwz.setSize(nPad);
+
+    #pragma omp parallel for schedule(static)
+    for (label i = 0; i < nPad; ++i)
+    {
+        const vector u = moving && i < n ? B.uWall[i] : Zero;
+        uwx[i] = u.x();
+        uwy[i] = u.y();
+        uwz[i] = u.z();
+    }
+}
+
+
 void Foam::sphPairArrays::setStress(const UList<symmTensor>& tauOverRho2)
 {
     const label n = tauOverRho2.size();
@@ -75,7 +100,8 @@ double Foam::sphPairArrays::byteSize() const
     (
         const pairList* a
       : {&x, &y, &z, &ux, &uy, &uz, &rho, &rhoMinusRho0, &p, &pOverRho2, &c,
-         &m, &tau[0], &tau[1], &tau[2], &tau[3], &tau[4], &tau[5]}
+         &m, &uwx, &uwy, &uwz, &tau[0], &tau[1], &tau[2], &tau[3], &tau[4],
+         &tau[5]}
     )
     {
         n += a->size();

@@ -24,9 +24,10 @@ Description
     particle reads inside the arrays.
 
     u is the particles' velocity. The pair loop uses a boundary particle's
-    u only in the continuity equation (zero for dynamic boundaries, the
-    mirrored normal velocity for mdbc); in the momentum equation the wall
-    is at rest.
+    u only in the continuity equation (the wall's velocity for dynamic
+    boundaries, the mirrored normal velocity for mdbc); in the momentum
+    equation it takes the wall's velocity uw (zero where the walls stand
+    still).
 
 SourceFiles
     sphPairArrays.C
@@ -67,12 +68,20 @@ public:
     pairList ux, uy, uz;
     pairList rho, rhoMinusRho0, p, pOverRho2, c, m;
 
+    //- Boundary particles: the wall's velocity by component; empty
+    //  unless setWallVelocity was called
+    pairList uwx, uwy, uwz;
+
     //- SPS stress tau/rho^2 by component (xx, xy, xz, yy, yz, zz); empty
     //  unless setStress was called
     pairList tau[6];
 
     //- Copy the state of particles, positions relative to origin
     void set(const sphParticles& P, const scalar rho0, const point& origin);
+
+    //- Copy the wall velocity of boundary particles (zero where their
+    //  walls stand still: uWall empty)
+    void setWallVelocity(const sphParticles& B);
 
     //- Copy the SPS stress of each particle (sps on only)
     void setStress(const UList<symmTensor>& tauOverRho2);

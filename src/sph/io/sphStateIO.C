@@ -106,7 +106,8 @@ Foam::label Foam::sphStateIO::writeCloud
     const fvMesh& mesh,
     const meshSearch& search,
     const word& cloudName,
-    const sphParticles& fluid
+    const sphParticles& fluid,
+    const septernion* toMesh
 )
 {
     const fullPrecision precision;
@@ -119,7 +120,7 @@ Foam::label Foam::sphStateIO::writeCloud
     label seed = -1;
     forAll(fluid.r, i)
     {
-        point p = fluid.r[i];
+        point p = toMesh ? toMesh->transformPoint(fluid.r[i]) : fluid.r[i];
         label celli = search.findCell(p, seed);
         if (celli < 0 && seed >= 0)
         {
@@ -214,6 +215,32 @@ void Foam::sphStateIO::readCloud
 }
 
 
+namespace
+{
+
+//- Field f of the boundary particles this rank owns (mine), of every rank
+//  (in rank order), in the order given
+template<class Type>
+Foam::List<Type> ownedOfAllRanks
+(
+    const Foam::UList<Type>& f,
+    const Foam::labelUList& mine
+)
+{
+    using namespace Foam;
+    List<List<Type>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = List<Type>(UIndirectList<Type>(f, mine));
+    if (Pstream::parRun())
+    {
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+    }
+    return ListListOps::combine<List<Type>>(all, accessOp<List<Type>>());
+}
+
+}
+
+
 void Foam::sphStateIO::writeBoundary
 (
     const fvMesh& mesh,
@@ -222,51 +249,33 @@ void Foam::sphStateIO::writeBoundary
 {
     // Every boundary particle by id, from the ranks that own them, written
     // by every rank: a decomposed or reconstructed time has them all
-    const label me = Pstream::myProcNo();
-    List<labelList> ids(Pstream::nProcs());
-    List<scalarField> rhos(Pstream::nProcs()), rhoPrevs(Pstream::nProcs());
     const labelList mine(boundary.ownIndices());
-    ids[me] = labelList(UIndirectList<label>(boundary.id, mine));
-    rhos[me] = scalarField(UIndirectList<scalar>(boundary.rho, mine));
-    rhoPrevs[me] = scalarField(UIndirectList<scalar>(boundary.rhoPrev, mine));
-    if (Pstream::parRun())
-    {
-        Pstream::gatherList(ids);
-        Pstream::scatterList(ids);
-        Pstream::gatherList(rhos);
-        Pstream::scatterList(rhos);
-        Pstream::gatherList(rhoPrevs);
-        Pstream::scatterList(rhoPrevs);
-    }
-    const labelList id
-    (
-        ListListOps::combine<labelList>(ids, accessOp<labelList>())
-    );
-    const scalarField rho
-    (
-        ListListOps::combine<scalarField>(rhos, accessOp<scalarField>())
-    );
-    const scalarField rhoPrev
-    (
-        ListListOps::combine<scalarField>(rhoPrevs, accessOp<scalarField>())
-    );
+    const labelList id(ownedOfAllRanks(boundary.id, mine));
     const labelList order(sortedOrder(id));
 
     const fullPrecision precision;
+    const auto write = [&](const word& name, const auto& f)
+    {
+        typedef typename std::decay_t<decltype(f)>::value_type Type;
+        const List<Type> all(ownedOfAllRanks(f, mine));
+        writeField
+        (
+            boundaryFieldIO(mesh, name),
+            Field<Type>(UIndirectList<Type>(all, order))
+        );
+    };
     writeField
     (
         boundaryFieldIO(mesh, "id"), labelList(UIndirectList<label>(id, order))
     );
-    writeField
-    (
-        boundaryFieldIO(mesh, "rho"),
-        scalarField(UIndirectList<scalar>(rho, order))
-    );
-    writeField
-    (
-        boundaryFieldIO(mesh, "rhoPrev"),
-        scalarField(UIndirectList<scalar>(rhoPrev, order))
-    );
+    write("rho", boundary.rho);
+    write("rhoPrev", boundary.rhoPrev);
+    // Moving walls: where each particle is and the wall's velocity there
+    if (boundary.uWall.size() == boundary.size())
+    {
+        write("position", boundary.r);
+        write("U", boundary.uWall);
+    }
 }
 
 

@@ -29,6 +29,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "meshSearch.H"
 #include "sphParticles.H"
+#include "septernion.H"
 #include "dictionary.H"
 
 namespace Foam
@@ -36,13 +37,17 @@ namespace Foam
 namespace sphStateIO
 {
     //- Write the fluid cloud at the current time; returns the number of
-    //  particles whose cloud position had to be moved into the mesh
+    //  particles whose cloud position had to be moved into the mesh.
+    //  toMesh (if given) takes a position into the frame of the mesh as
+    //  read (a mesh that moves as a whole: the cloud's cells are those of
+    //  the tank at rest; the position field stays the particles' own)
     label writeCloud
     (
         const fvMesh& mesh,
         const meshSearch& search,
         const word& cloudName,
-        const sphParticles& fluid
+        const sphParticles& fluid,
+        const septernion* toMesh = nullptr
     );
 
     //- Whether a cloud written by sphFoam exists at the current time

@@ -12,10 +12,12 @@ Foam::cellLinkedList::cellLinkedList
 (
     const boundBox& box,
     const scalar cellSize,
-    const label xDivisions
+    const label xDivisions,
+    const point* anchor
 )
 :
-    origin_(box.min()),
+    origin_(anchor ? *anchor : box.min()),
+    offset_(Zero),
     cellSize_(cellSize),
     xDivisions_(xDivisions),
     cellSizeX_(cellSize/xDivisions),
@@ -26,9 +28,12 @@ Foam::cellLinkedList::cellLinkedList
 {
     for (direction d = 0; d < vector::nComponents; ++d)
     {
-        const scalar span = box.max()[d] - box.min()[d];
         const scalar size = d == vector::X ? cellSizeX_ : cellSize_;
-        n_[d] = max(label(1), label(std::ceil(span/size)));
+        // Whole cells below the anchor down to the box, and up to its top
+        offset_[d] =
+            max(label(0), label(std::ceil((origin_[d] - box.min()[d])/size)));
+        const scalar span = box.max()[d] - origin_[d];
+        n_[d] = offset_[d] + max(label(1), label(std::ceil(span/size)));
     }
     nCells_ = n_.x()*n_.y()*n_.z();
     cellStart_.setSize(nCells_ + 1, 0);

@@ -42,7 +42,10 @@ class cellLinkedList
 {
     // Private Data
 
+        //- The anchor: a corner of cell offset_ (box.min(), offset 0,
+        //  unless given)
         point origin_;
+        labelVector offset_;
         scalar cellSize_;
         label xDivisions_;
         scalar cellSizeX_;
@@ -59,27 +62,41 @@ public:
 
         //- Grid over box with cells of at least cellSize in y and z and
         //  of cellSize/xDivisions in x; a direction whose span is zero (the
-        //  empty direction of a 2D case) has one cell
+        //  empty direction of a 2D case) has one cell. The cells' corners
+        //  lie on the lattice of cells from anchor (the box's lower corner
+        //  unless given, a point of the box): grids over two boxes with one
+        //  anchor put every particle inside both into the same cell, in the
+        //  same order, computed from the same differences, so that a grid
+        //  grown to hold moving walls keeps the sums of the smaller one
         cellLinkedList
         (
             const boundBox& box,
             const scalar cellSize,
-            const label xDivisions = 1
+            const label xDivisions = 1,
+            const point* anchor = nullptr
         );
 
 
     // Member Functions
 
         const labelVector& nCells() const { return n_; }
+        //- The anchor, from which positions are taken
         const point& origin() const { return origin_; }
         const labelList& cellStart() const { return cellStart_; }
 
-        //- Cell holding p (p must be inside)
+        //- Cells from the anchor along one direction: truncated, floored
+        //  below it, then offset (past the grid: clamped by the caller)
+        static inline label cellsFrom(const scalar s, const label offset)
+        {
+            return (s < 0 ? label(std::floor(s)) : label(s)) + offset;
+        }
+
+        //- Cell holding p (one beyond the grid: the nearest edge cell)
         inline label cellIndex(const point& p) const
         {
-            label ix = label((p.x() - origin_.x())/cellSizeX_);
-            label iy = label((p.y() - origin_.y())/cellSize_);
-            label iz = label((p.z() - origin_.z())/cellSize_);
+            label ix = cellsFrom((p.x() - origin_.x())/cellSizeX_, offset_.x());
+            label iy = cellsFrom((p.y() - origin_.y())/cellSize_, offset_.y());
+            label iz = cellsFrom((p.z() - origin_.z())/cellSize_, offset_.z());
             ix = ix < 0 ? 0 : (ix >= n_.x() ? n_.x() - 1 : ix);
             iy = iy < 0 ? 0 : (iy >= n_.y() ? n_.y() - 1 : iy);
             iz = iz < 0 ? 0 : (iz >= n_.z() ? n_.z() - 1 : iz);
@@ -145,10 +162,11 @@ public:
             // particle of row cy - 1 is at least dyBelow below p, whatever
             // the clamping of either to the grid)
             const scalar py = p.y() - origin_.y(), pz = p.z() - origin_.z();
-            const scalar dyBelow = max(py - cy*cellSize_, scalar(0));
-            const scalar dyAbove = max((cy + 1)*cellSize_ - py, scalar(0));
-            const scalar dzBelow = max(pz - cz*cellSize_, scalar(0));
-            const scalar dzAbove = max((cz + 1)*cellSize_ - pz, scalar(0));
+            const label ay = cy - offset_.y(), az = cz - offset_.z();
+            const scalar dyBelow = max(py - ay*cellSize_, scalar(0));
+            const scalar dyAbove = max((ay + 1)*cellSize_ - py, scalar(0));
+            const scalar dzBelow = max(pz - az*cellSize_, scalar(0));
+            const scalar dzAbove = max((az + 1)*cellSize_ - pz, scalar(0));
             // Cells of x by a product and truncation, cheaper than a division
             // and floor: a cell index the rounding moves by one at a cell's
             // edge is inside the margin of reach (a little over the
@@ -171,8 +189,18 @@ public:
                     }
                     const scalar ext = dy == 0 && dz == 0
                       ? reachX : std::sqrt(ext2)*invCellSizeX_;
-                    const label x0 = max(label(px - ext), label(0));
-                    const label x1 = min(label(px + ext), nx - 1);
+                    // Clamped to the grid at both ends: a particle beyond
+                    // it finds the neighbours clamped into its edge cells
+                    const label x0 = min
+                    (
+                        max(cellsFrom(px - ext, offset_.x()), label(0)),
+                        nx - 1
+                    );
+                    const label x1 = max
+                    (
+                        min(cellsFrom(px + ext, offset_.x()), nx - 1),
+                        label(0)
+                    );
                     if (x0 > x1)
                     {
                         continue;

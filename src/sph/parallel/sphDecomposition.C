@@ -185,10 +185,11 @@ Foam::sphDecomposition::sphDecomposition
     const sphSeeding& seeding,
     const boundBox& gridBox,
     const scalar cellSize,
-    const label haloLayers
+    const label haloLayers,
+    const point* gridAnchor
 )
 :
-    grid_(gridBox, cellSize),
+    grid_(gridBox, cellSize, 1, gridAnchor),
     haloLayers_(haloLayers),
     cellOwner_(),
     haloRanks_(),
@@ -340,6 +341,39 @@ void Foam::sphDecomposition::setBoundaryExchange(const sphParticles& boundary)
     }
     boundarySend_ = transferred(send);
     boundaryRecv_ = transferred(recv);
+}
+
+
+void Foam::sphDecomposition::setBoundaryOwners(sphParticles& boundary) const
+{
+    const label me = Pstream::myProcNo();
+    forAll(boundary.r, i)
+    {
+        boundary.halo[i] = (owner(boundary.r[i]) != me);
+    }
+}
+
+
+void Foam::sphDecomposition::shareBoundary(sphParticles& boundary) const
+{
+    const clockTime timer;
+    const label n = boundary.size();
+    // x + 0 + ... + 0 = x: the sum is the owner's value to the bit
+    scalarField both(2*n);
+    for (label i = 0; i < n; ++i)
+    {
+        const bool mine = !boundary.halo[i];
+        both[i] = mine ? boundary.rho[i] : 0;
+        both[n + i] = mine ? boundary.rhoPrev[i] : 0;
+    }
+    bytesSent_ += 2*sizeof(scalar)*n;
+    reduce(both, sumOp<scalarField>());
+    for (label i = 0; i < n; ++i)
+    {
+        boundary.rho[i] = both[i];
+        boundary.rhoPrev[i] = both[n + i];
+    }
+    exchangeSeconds_ += timer.elapsedTime();
 }
 
 

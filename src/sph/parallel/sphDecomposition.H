@@ -21,8 +21,13 @@ Description
     own. The neighbour sums of a particle run over the same particles in
     the same order as in serial (cellLinkedList sorts by cell and id), so
     its rates are bit for bit those of the serial run. Fluid particles
-    are handed over and the halos rebuilt at every exchange; boundary
-    particles do not move, and only their densities are refreshed.
+    are handed over and the halos rebuilt at every exchange. Boundary
+    particles of still walls stay on the ranks that need them, and only
+    their densities are refreshed from their owners; where the walls move,
+    every rank holds every boundary particle (in the same order: sorted
+    by cell and id), each is owned by the rank of its cell at the time,
+    and the densities are shared by a sum over the ranks of each owner's
+    value and the others' zeros (exact).
 
     haloLayers: 2 (the rates of the first halo layer, and what is derived
     from neighbours, such as the kernel gradient correction and the SPS
@@ -92,7 +97,8 @@ public:
             const sphSeeding& seeding,
             const boundBox& gridBox,
             const scalar cellSize,
-            const label haloLayers
+            const label haloLayers,
+            const point* gridAnchor = nullptr
         );
 
 
@@ -124,6 +130,14 @@ public:
 
         //- Densities of the halo boundary particles from their owners
         void refreshBoundary(sphParticles& boundary) const;
+
+        //- Moving walls: the halo flags of every boundary particle from
+        //  its position (each rank holds them all)
+        void setBoundaryOwners(sphParticles& boundary) const;
+
+        //- Moving walls: every rank takes each boundary particle's
+        //  densities from its owner
+        void shareBoundary(sphParticles& boundary) const;
 
         //- Drop the fluid halos, hand the particles that left this rank's
         //  cells to their owners, and take the halos afresh (unsorted)

@@ -74,6 +74,9 @@ void Foam::sphParticles::reorder(const labelUList& newToOld)
     reorderField(patch, newToOld);
     reorderField(halo, newToOld);
     reorderField(wallPoint, newToOld);
+    reorderField(r0, newToOld);
+    reorderField(wallPoint0, newToOld);
+    reorderField(uWall, newToOld);
     // Derived arrays are recomputed before use; keep the sizes right
     p.setSize(newToOld.size());
     pOverRho2.setSize(newToOld.size());

@@ -8,7 +8,7 @@ Class
 
 Description
     A set of SPH particles as a structure of flat arrays. The same class
-    holds the fluid particles and the (fixed) dynamic boundary particles.
+    holds the fluid particles and the dynamic boundary particles.
 
     State carried from step to step: r, u, rho and the previous step's u and
     rho of the Verlet scheme. Derived each step from rho: p, p/rho^2 and the
@@ -53,6 +53,13 @@ public:
         //  the modified dynamic boundaries). Not sized by setSize; an
         //  empty list stays empty when reordered.
         vectorField wallPoint;
+
+        //- Boundary particles of a case whose walls move: the seeded place
+        //  and wall point (at rest) and the velocity of the wall. Not sized
+        //  by setSize; left empty where the walls stand still.
+        vectorField r0;
+        vectorField wallPoint0;
+        vectorField uWall;
 
     // Derived each step
         scalarField p;

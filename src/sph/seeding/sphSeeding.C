@@ -11,7 +11,7 @@
 #include "meshSearch.H"
 #include "treeDataFace.H"
 #include "indexedOctree.H"
-#include "wallPolyPatch.H"
+#include "sphWallPatches.H"
 #include "emptyPolyPatch.H"
 #include "IFstream.H"
 
@@ -158,6 +158,7 @@ Foam::sphSeeding::sphSeeding
     nDims(mesh.nSolutionD()),
     emptyDir(-1),
     depth(1),
+    wallPatches(sphWallPatches::select(mesh)),
     waterVolume(0),
     dx_(dx)
 {
@@ -176,10 +177,10 @@ Foam::sphSeeding::sphSeeding
     bool anyWall = false;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
-        anyWall = anyWall || isA<wallPolyPatch>(pp);
+        anyWall = anyWall || wallPatches[pp.index()];
         if
         (
-            isA<wallPolyPatch>(pp)
+            wallPatches[pp.index()]
          && returnReduce(pp.size(), sumOp<label>()) == 0
         )
         {
@@ -195,12 +196,15 @@ Foam::sphSeeding::sphSeeding
     if (!anyWall)
     {
         FatalErrorInFunction
-            << "No patch of type wall in " << mesh.boundaryMesh().objectPath()
+            << "No wall patch in " << mesh.boundaryMesh().objectPath()
             << nl << "    Patches: " << mesh.boundaryMesh().names() << nl
             << "    types: " << mesh.boundaryMesh().types() << nl
-            << "    sphFoam puts boundary particles behind wall patches;"
-            << " set the type of the solid walls to wall in"
-            << " system/blockMeshDict" << exit(FatalError);
+            << "    sphFoam puts boundary particles behind walls: patches of"
+            << " type wall, or of type patch with a wall condition on U in"
+            << " the first time folder (fixedValue uniform (0 0 0) or one of "
+            << sphWallPatches::wallConditions << "). Set the type of the"
+            << " solid walls to wall in system/blockMeshDict"
+            << exit(FatalError);
     }
 
     const boundBox& bb = mesh.bounds();
@@ -390,7 +394,7 @@ Foam::sphSeeding::sphSeeding
         {
             continue;
         }
-        const bool wall = isA<wallPolyPatch>(pp);
+        const bool wall = wallPatches[pp.index()];
         DynamicList<label>& faces = wall ? wallFaces : openFaces;
         forAll(pp, i)
         {
@@ -497,8 +501,8 @@ Foam::sphSeeding::sphSeeding
     // it, and the corners), not closer than dx/2 to the surface particles
     const sphWallSurface surface
     (
-        mesh, search, emptyDir, mask.centre(0)[max(emptyDir, label(0))],
-        dx, nLayers
+        mesh, search, wallPatches, emptyDir,
+        mask.centre(0)[max(emptyDir, label(0))], dx, nLayers
     );
     DynamicList<point> boundary;
     DynamicList<label> boundaryPatch;

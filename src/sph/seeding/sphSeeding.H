@@ -63,6 +63,9 @@ public:
         pointField boundaryPoints;
         labelList boundaryIds;
 
+        //- Which patches are walls (sphWallPatches)
+        boolList wallPatches;
+
         //- Wall patch of each boundary point (its nearest wall face's)
         labelList boundaryPatches;
 

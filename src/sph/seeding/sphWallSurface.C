@@ -19,11 +19,14 @@ Foam::sphWallSurface::sphWallSurface
 (
     const polyMesh& mesh,
     const meshSearch& search,
+    const boolList& wallPatches,
     const label emptyDir,
     const scalar plane,
     const scalar dx,
     const label nLayers
 )
+:
+    wallPatches_(wallPatches)
 {
     if (emptyDir >= 0)
     {

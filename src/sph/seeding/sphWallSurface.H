@@ -87,13 +87,14 @@ public:
 
     // Constructors
 
-        //- The surface particles of the mesh's wall patches; plane is the
-        //  lattice plane's coordinate in the empty direction of a 2D case
-        //  (emptyDir < 0: a 3D case)
+        //- The surface particles of the mesh's wall patches (a flag per
+        //  patch); plane is the lattice plane's coordinate in the empty
+        //  direction of a 2D case (emptyDir < 0: a 3D case)
         sphWallSurface
         (
             const polyMesh& mesh,
             const meshSearch& search,
+            const boolList& wallPatches,
             const label emptyDir,
             const scalar plane,
             const scalar dx,
@@ -162,6 +163,9 @@ private:
         autoPtr<triSurfaceSearch> faceSearch_;
         labelList planeOf_;
         List<vector> planeNormal_;
+
+    //- Which patches are walls
+    const boolList& wallPatches_;
 
     //- Search over the surface particles
     autoPtr<indexedOctree<treeDataPoint>> tree_;

@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphWallSurface.H"
-#include "wallPolyPatch.H"
 #include "unitConversion.H"
 #include <algorithm>
 #include <map>
@@ -54,7 +53,7 @@ void Foam::sphWallSurface::followLines
     bool anyInclined = false;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
-        if (!isA<wallPolyPatch>(pp))
+        if (!wallPatches_[pp.index()])
         {
             continue;
         }

@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphWallSurface.H"
-#include "wallPolyPatch.H"
 #include "unitConversion.H"
 #include <algorithm>
 
@@ -57,7 +56,7 @@ void Foam::sphWallSurface::followPlanes
     bool anyInclined = false;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
-        if (!isA<wallPolyPatch>(pp))
+        if (!wallPatches_[pp.index()])
         {
             continue;
         }

@@ -198,6 +198,12 @@ Foam::sphSolver::sphSolver
         + (nDims == 2 ? " kg/m" : " kg")
     );
 
+    // The grid from the lattice's corner, over the walls' sweep if they
+    // move
+    const point anchor(seeding_->latticeBox().min());
+    boundBox gridBox(seeding_->latticeBox());
+    setUpWallMotion(boundary, gridBox);
+
     if (Pstream::parRun())
     {
         decomposition_.reset
@@ -205,9 +211,10 @@ Foam::sphSolver::sphSolver
             new sphDecomposition
             (
                 seeding_(),
-                seeding_->latticeBox(),
+                gridBox,
                 kernel->support(),
-                haloLayers(boundary)
+                haloLayers(boundary),
+                &anchor
             )
         );
     }
@@ -222,11 +229,14 @@ Foam::sphSolver::sphSolver
             nDims,
             g_,
             c0,
-            seeding_->latticeBox(),
+            gridBox,
             std::move(fluid),
             std::move(boundary),
             std::move(kernel),
-            decomposition_.get()
+            decomposition_.get(),
+            wallMotion_.get(),
+            runTime_.value(),
+            &anchor
         )
     );
 
@@ -253,6 +263,97 @@ Foam::sphSolver::sphSolver
         );
         write();
     }
+}
+
+
+void Foam::sphSolver::setUpWallMotion
+(
+    const sphParticles& boundary,
+    boundBox& gridBox
+)
+{
+    if (!wallMotion_)
+    {
+        return;
+    }
+    wallMotion_->report(Info);
+
+    // The grid holds the walls wherever the motion takes them from the
+    // case's first time to endTime (sampled; a particle beyond it still
+    // finds its neighbours, only more slowly). Its cells are anchored at
+    // the lattice's corner, so a run restarted with a later endTime sums
+    // as the uninterrupted run
+    const scalar t0 = min(firstTimeOfCase(), runTime_.value());
+    const scalar t1 = max(runTime_.endTime().value(), t0);
+    const label nSamples = 1000;
+    boundBox swept(gridBox);
+    const pointField corners(gridBox.points());
+    for (label k = 0; k <= nSamples; ++k)
+    {
+        const scalar t = t0 + (t1 - t0)*k/nSamples;
+        for (label m = 0; m < wallMotion_->nMotions(); ++m)
+        {
+            const septernion T(wallMotion_->transformation(m, t));
+            for (const point& c : corners)
+            {
+                swept.add(T.transformPoint(c));
+            }
+        }
+    }
+    const label e = seeding_->emptyDir;
+    if (e >= 0)
+    {
+        swept.min()[e] = gridBox.min()[e];
+        swept.max()[e] = gridBox.max()[e];
+    }
+    gridBox = swept;
+
+    // A motion that displaces the walls at the first time of the case
+    // would start them inside the water seeded around them at rest
+    if (runTime_.value() <= firstTimeOfCase() + SMALL)
+    {
+        scalar maxMove = 0;
+        for (const point& r : boundary.r)
+        {
+            for (label m = 0; m < wallMotion_->nMotions(); ++m)
+            {
+                const septernion T(wallMotion_->transformation(m, t0));
+                maxMove = max(maxMove, mag(T.transformPoint(r) - r));
+            }
+        }
+        if (maxMove > 0.1*params_.dx)
+        {
+            FatalErrorInFunction
+                << "The motion of constant/dynamicMeshDict moves the walls"
+                << " by up to " << maxMove << " m at the start time " << t0
+                << ": sphFoam seeds the water around the walls at rest, so"
+                << " the motion must start from the mesh as it is"
+                << " (displacement below dx/10 = " << 0.1*params_.dx << ")"
+                << exit(FatalError);
+        }
+    }
+}
+
+
+bool Foam::sphSolver::outsideDomain
+(
+    const point& p,
+    const UList<septernion>& frames
+) const
+{
+    const sphDomainMask& mask = seeding_->mask;
+    if (frames.empty())
+    {
+        return mask.outside(p);
+    }
+    for (const septernion& T : frames)
+    {
+        if (!mask.outside(T.transformPoint(p)))
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -423,6 +524,10 @@ void Foam::sphSolver::seed
             mesh_, search_, params_.dict(), params_.dx, nLayers_, &alpha
         )
     );
+    wallMotion_ = sphWallMotion::New
+    (
+        mesh_, seeding_->wallPatches, seeding_->emptyDir
+    );
     sphWallPacking::pack(seeding_(), kernel, params_.dx);
     const sphSeeding& S = seeding_();
     const scalar dx = params_.dx;
@@ -476,6 +581,7 @@ void Foam::sphSolver::seed
         fluid.m[i] = mass;
         fluid.id[i] = S.fluidIds[i];
     }
+    setInitialVelocity(fluid);
 
     // Boundary particles under water start hydrostatic; dry ones (no fluid
     // particle within the kernel support) at rho0, so that a wall or a dry
@@ -514,6 +620,42 @@ void Foam::sphSolver::seed
 }
 
 
+void Foam::sphSolver::setInitialVelocity(sphParticles& fluid) const
+{
+    // The water starts with the velocity of its cell in U of the start
+    // time, as interFoam's does (its internalField only: the boundary
+    // conditions need not be of libraries sphFoam loads)
+    const fileName path(runTime_.timePath()/"U");
+    if (!isFile(path))
+    {
+        return;
+    }
+    IFstream is(path);
+    const dictionary dict(is);
+    const vectorField U("internalField", dict, mesh_.nCells());
+    if (returnReduce(max(mag(U)), maxOp<scalar>()) == 0)
+    {
+        return;
+    }
+    label moving = 0;
+    label seed = -1;
+    forAll(fluid.r, i)
+    {
+        const label celli = search_.findCell(fluid.r[i], seed);
+        if (celli >= 0)
+        {
+            fluid.u[i] = U[celli];
+            fluid.uPrev[i] = U[celli];
+            seed = celli;
+            moving += (mag(U[celli]) > 0);
+        }
+    }
+    Info<< "Initial velocity from " << runTime_.timeName()/"U" << ": "
+        << returnReduce(moving, sumOp<label>()) << " fluid particles moving"
+        << nl << endl;
+}
+
+
 void Foam::sphSolver::restart
 (
     sphParticles& fluid,
@@ -529,6 +671,10 @@ void Foam::sphSolver::restart
         (
             mesh_, search_, params_.dict(), params_.dx, nLayers_, nullptr
         )
+    );
+    wallMotion_ = sphWallMotion::New
+    (
+        mesh_, seeding_->wallPatches, seeding_->emptyDir
     );
 
     // This rank's part of the cloud: the first exchange hands each
@@ -612,11 +758,29 @@ void Foam::sphSolver::checkCloud
     boundBox bounds(mesh_.bounds());
     bounds.min() -= vector::one*nLayers_*params_.dx;
     bounds.max() += vector::one*nLayers_*params_.dx;
+    // With moving walls: within the bounds in the frame of a motion
+    const List<septernion> frames
+    (
+        wallMotion_
+      ? wallMotion_->inverseFrames(state.get<scalar>("time"))
+      : List<septernion>(1, septernion::I)
+    );
+    const auto within = [&](const point& p)
+    {
+        for (const septernion& T : frames)
+        {
+            if (bounds.contains(wallMotion_ ? T.transformPoint(p) : p))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
     label outside = 0;
     point example(Zero);
     forAll(fluid.r, i)
     {
-        if (!bounds.contains(fluid.r[i]))
+        if (!within(fluid.r[i]))
         {
             if (!outside++)
             {
@@ -654,10 +818,11 @@ Foam::scalar Foam::sphSolver::chooseDeltaT(scalar& target) const
     // Land exactly on the next write time and on endTime
     const scalar t = runTime_.value();
     target = runTime_.endTime().value();
+    // Both of OpenFOAM's spellings: adjustableRunTime and adjustable
     if
     (
-        runTime_.controlDict().get<word>("writeControl")
-     == "adjustableRunTime"
+        Time::writeControlNames.get("writeControl", runTime_.controlDict())
+     == Time::writeControls::wcAdjustableRunTime
     )
     {
         const scalar dtw =
@@ -688,7 +853,12 @@ Foam::scalar Foam::sphSolver::chooseDeltaT(scalar& target) const
 void Foam::sphSolver::removeLostParticles()
 {
     sphSystem& s = system_();
-    const sphDomainMask& mask = seeding_->mask;
+    const List<septernion> frames
+    (
+        wallMotion_
+      ? wallMotion_->inverseFrames(runTime_.value())
+      : List<septernion>()
+    );
 
     // The test in parallel, the list in particle order
     const label n = s.fluid.size();
@@ -697,7 +867,7 @@ void Foam::sphSolver::removeLostParticles()
     for (label i = 0; i < n; ++i)
     {
         // A halo particle is its owner's to count; the exchange drops it
-        outside[i] = !s.fluid.halo[i] && mask.outside(s.fluid.r[i]);
+        outside[i] = !s.fluid.halo[i] && outsideDomain(s.fluid.r[i], frames);
     }
     DynamicList<label> lost;
     forAll(outside, i)
@@ -802,10 +972,22 @@ void Foam::sphSolver::write()
         fluid = &ownedFluid;
     }
 
+    // A mesh that moves as a whole: the cloud's cells are the tank's at
+    // rest
+    const List<septernion> toMesh
+    (
+        wallMotion_ && wallMotion_->wholeMesh()
+      ? wallMotion_->inverseFrames(runTime_.value())
+      : List<septernion>()
+    );
     const clockTime timer;
     const label nMoved = returnReduce
     (
-        sphStateIO::writeCloud(mesh_, search_, cloudName_, *fluid),
+        sphStateIO::writeCloud
+        (
+            mesh_, search_, cloudName_, *fluid,
+            toMesh.size() ? &toMesh[0] : nullptr
+        ),
         sumOp<label>()
     );
     sphStateIO::writeBoundary(mesh_, s.boundary);
@@ -820,6 +1002,7 @@ void Foam::sphSolver::write()
     state.add("nFluidInitial", nFluidInitial_);
     state.add("nLost", nLost_);
     state.add("nBoundary", nParticles(s.boundary));
+
     sphStateIO::writeState(mesh_, state);
     const double foamSeconds = timer.elapsedTime();
     const string others = writeFormats(formats_, *fluid);
@@ -894,6 +1077,7 @@ void Foam::sphSolver::run(const label maxSteps)
         }
 
         const label bad = s.step(rates_, dt, step_);
+        s.placeWalls(runTime_.value());
         ++step_;
         ++stepsThisRun_;
         checkStep(bad);

@@ -54,6 +54,7 @@ class sphSolver
         autoPtr<sphSeeding> seeding_;
         //- Who owns which particles (parallel runs only)
         autoPtr<sphDecomposition> decomposition_;
+        autoPtr<sphWallMotion> wallMotion_;
         autoPtr<sphSystem> system_;
         autoPtr<sphSystemObject> registration_;
         meshSearch search_;
@@ -102,6 +103,9 @@ class sphSolver
         //- Warn if cells holding water are larger than the kernel support
         void warnCoarseWaterCells(const volScalarField& alpha) const;
 
+        //- The fluid's velocity from U of the start time, if it has one
+        void setInitialVelocity(sphParticles& fluid) const;
+
         //- Stop if the cloud read at a restart does not belong to the
         //  run's state or does not lie in the mesh
         void checkCloud
@@ -112,6 +116,18 @@ class sphSolver
 
         //- Time step for this step (CFL, limits, landing on writes)
         scalar chooseDeltaT(scalar& target) const;
+
+        //- Whether a fluid particle at p has left the domain (the seeded
+        //  domain, carried by the walls' motion)
+        bool outsideDomain
+        (
+            const point& p,
+            const UList<septernion>& frames
+        ) const;
+
+        //- The moving walls: their motion, the grid box that holds their
+        //  sweep, and a check that the start does not move them
+        void setUpWallMotion(const sphParticles& boundary, boundBox& gridBox);
 
         void removeLostParticles();
         //- Stop, on every rank, if any rank's step made a particle bad

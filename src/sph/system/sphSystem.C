@@ -49,7 +49,10 @@ Foam::sphSystem::sphSystem
     sphParticles&& fluidParticles,
     sphParticles&& boundaryParticles,
     autoPtr<sphKernel>&& selectedKernel,
-    sphDecomposition* decomp
+    sphDecomposition* decomp,
+    const sphWallMotion* motion,
+    const scalar startTime,
+    const point* gridAnchor
 )
 :
     params(parameters),
@@ -67,9 +70,18 @@ Foam::sphSystem::sphSystem
     ),
     fluid(std::move(fluidParticles)),
     boundary(std::move(boundaryParticles)),
-    fluidCells(gridBox, kernel->support(), pairCellsPerSupport(nDims)),
-    boundaryCells(gridBox, kernel->support(), pairCellsPerSupport(nDims)),
-    decomposition(decomp)
+    fluidCells
+    (
+        gridBox, kernel->support(), pairCellsPerSupport(nDims), gridAnchor
+    ),
+    boundaryCells
+    (
+        gridBox, kernel->support(), pairCellsPerSupport(nDims), gridAnchor
+    ),
+    decomposition(decomp),
+    wallMotion(motion),
+    wallTime(startTime),
+    wallSpeed(0)
 {
     if
     (
@@ -89,12 +101,18 @@ Foam::sphSystem::sphSystem
         Info<< "Kernel gradient divided by its sum over the seeding lattice, "
             << sum << nl;
     }
-    if (decomposition)
+    if (wallMotion)
+    {
+        // Every rank holds every boundary particle, owned where it is
+        wallMotion->setReference(boundary);
+        placeWalls(startTime);
+    }
+    else if (decomposition)
     {
         decomposition->selectBoundary(boundary);
     }
     boundaryCells.build(boundary);
-    if (decomposition)
+    if (decomposition && !wallMotion)
     {
         decomposition->setBoundaryExchange(boundary);
     }
@@ -105,6 +123,27 @@ Foam::sphSystem::sphSystem
 void Foam::sphSystem::sortFluid()
 {
     fluidCells.build(fluid);
+}
+
+
+void Foam::sphSystem::placeWalls(const scalar t)
+{
+    wallTime = t;
+    if (!wallMotion)
+    {
+        return;
+    }
+    if (decomposition)
+    {
+        // The densities the owners advanced, before the walls' move
+        // changes the owners
+        decomposition->shareBoundary(boundary);
+    }
+    wallSpeed = wallMotion->place(boundary, t);
+    if (decomposition)
+    {
+        decomposition->setBoundaryOwners(boundary);
+    }
 }
 
 
@@ -158,7 +197,11 @@ void Foam::sphSystem::updatePressure()
     {
         sphModifiedBoundary::updateDensity(*this);
     }
-    if (decomposition)
+    if (decomposition && wallMotion)
+    {
+        decomposition->shareBoundary(boundary);
+    }
+    else if (decomposition)
     {
         decomposition->refreshBoundary(boundary);
     }
@@ -170,6 +213,10 @@ void Foam::sphSystem::prepare()
 {
     exchangeFluid();
     sortFluid();
+    if (wallMotion)
+    {
+        boundaryCells.build(boundary);
+    }
     updatePressure();
     if (models.kernelCorrection.active())
     {
@@ -187,7 +234,11 @@ void Foam::sphSystem::computeRates(sphRates& rates) const
 
 Foam::scalar Foam::sphSystem::cflDeltaT(const sphRates& rates) const
 {
-    return params.CFL*min(rates.dtForce, rates.dtViscous);
+    // Moving walls: the sound also travels at the walls' speed relative to
+    // the fluid at rest
+    const scalar dtWalls =
+        wallSpeed > 0 ? h/(eos.c0() + wallSpeed) : GREAT;
+    return params.CFL*min(min(rates.dtForce, rates.dtViscous), dtWalls);
 }
 
 

@@ -13,8 +13,9 @@ Description
     scheme's update, the density filter, the CFL time step of Monaghan &
     Kos, and the boundary densities of the modified dynamic boundaries.
 
-    The boundary particles are fixed: they are sorted once; the fluid
-    particles are re-sorted by cell every step.
+    The fluid particles are re-sorted by cell every step; the boundary
+    particles once if their walls stand still, else every time the walls
+    are placed (sphWallMotion).
 
 SourceFiles
     sphSystem.C
@@ -32,6 +33,7 @@ SourceFiles
 #include "sphRates.H"
 #include "tensorField.H"
 #include "sphDecomposition.H"
+#include "sphWallMotion.H"
 
 namespace Foam
 {
@@ -80,12 +82,19 @@ public:
         //- The ranks' shares and exchanges of a parallel run (else null)
         sphDecomposition* decomposition;
 
+        //- The walls' motion (null where they stand still), the time the
+        //  walls are placed at and their largest speed there
+        const sphWallMotion* wallMotion;
+        scalar wallTime;
+        scalar wallSpeed;
+
     // Constructors
 
         //- Take the seeded particles (positions, masses, densities set;
         //  boundary particles with their wall points for mdbc); gridBox
         //  must hold every particle and be collapsed along the empty
-        //  direction in 2D. The kernel is selected from the settings
+        //  direction in 2D; the cells are anchored at gridAnchor if given
+        //  (cellLinkedList). The kernel is selected from the settings
         //  unless given. In parallel: the fluid particles this rank
         //  seeded or read, every boundary particle, and the
         //  decomposition (over the same grid) that shares them out.
@@ -99,7 +108,10 @@ public:
             sphParticles&& fluidParticles,
             sphParticles&& boundaryParticles,
             autoPtr<sphKernel>&& selectedKernel = nullptr,
-            sphDecomposition* decomposition = nullptr
+            sphDecomposition* decomposition = nullptr,
+            const sphWallMotion* wallMotion = nullptr,
+            const scalar startTime = 0,
+            const point* gridAnchor = nullptr
         );
 
 
@@ -107,6 +119,10 @@ public:
 
         //- Sort the fluid particles by cell
         void sortFluid();
+
+        //- Place the moving walls' particles at time t (nothing if the
+        //  walls stand still); sorted in the next prepare()
+        void placeWalls(const scalar t);
 
         //- In parallel: hand over the fluid particles that changed rank
         //  and rebuild the halos (unsorted); nothing in serial
@@ -135,7 +151,8 @@ public:
         //- Take step number step of size dt with the selected time scheme,
         //  rates holding the rates of the current (prepared) state; the
         //  state is prepared afterwards only if the scheme needed a second
-        //  evaluation. Returns as advance().
+        //  evaluation (with the walls placed at its time). Returns as
+        //  advance().
         label step(sphRates& rates, const scalar dt, const label step);
 
         //- Check the fluid's new state: index of the first bad particle

@@ -151,7 +151,8 @@ Foam::label Foam::sphTimeSchemes::symplecticStep
         }
     }
 
-    // Rates at the half step
+    // Rates at the half step, the walls there too
+    s.placeWalls(s.wallTime + halfDt);
     s.prepare();
     s.computeRates(rates);
 

@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "sphWallPatches.H"
+#include "wallPolyPatch.H"
+#include "IFstream.H"
+#include "Time.H"
+
+const Foam::wordList Foam::sphWallPatches::wallConditions
+({
+    "noSlip", "slip", "partialSlip", "movingWallVelocity",
+    "translatingWallVelocity", "rotatingWallVelocity"
+});
+
+
+namespace
+{
+
+//- The boundaryField of U in the case's first time folder (empty if the
+//  case has none)
+Foam::dictionary firstVelocity(const Foam::polyMesh& mesh)
+{
+    using namespace Foam;
+    const Time& runTime = mesh.time();
+    const instantList times(Time::findTimes(runTime.path()));
+    for (const instant& t : times)
+    {
+        if (t.name() == runTime.constant())
+        {
+            continue;
+        }
+        // Read as a dictionary: a volVectorField's conditions need not be
+        // of libraries sphFoam loads
+        const fileName path(runTime.path()/t.name()/"U");
+        if (isFile(path))
+        {
+            IFstream is(path);
+            return dictionary(is).subOrEmptyDict("boundaryField");
+        }
+        break;
+    }
+    return dictionary();
+}
+
+
+bool isZero(const Foam::dictionary& patchDict)
+{
+    using namespace Foam;
+    if (!patchDict.found("value"))
+    {
+        return false;
+    }
+    ITstream& is = patchDict.lookup("value");
+    const word kind(is);
+    if (kind != "uniform")
+    {
+        return false;
+    }
+    vector v(is);
+    return mag(v) == 0;
+}
+
+}
+
+
+Foam::boolList Foam::sphWallPatches::select(const polyMesh& mesh)
+{
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    boolList wall(patches.size(), false);
+    const dictionary U(firstVelocity(mesh));
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if (isA<wallPolyPatch>(pp))
+        {
+            wall[patchi] = true;
+            continue;
+        }
+        if (pp.type() != polyPatch::typeName)
+        {
+            continue;
+        }
+        const dictionary* d = U.findDict(pp.name(), keyType::REGEX);
+        if (!d)
+        {
+            continue;
+        }
+        const word type(d->getOrDefault<word>("type", word::null));
+        wall[patchi] =
+            wallConditions.found(type) || (type == "fixedValue" && isZero(*d));
+    }
+    return wall;
+}

@@ -1,0 +1,43 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+-------------------------------------------------------------------------------
+Namespace
+    Foam::sphWallPatches
+
+Description
+    Which patches of the mesh hold the water as walls: those of type wall,
+    and those of type patch that the case's velocity treats as walls, as
+    interFoam does (OpenFOAM's own sloshingTank2D declares its tank a
+    patch with movingWallVelocity on U). The velocity is read from the
+    first time folder of the case; a patch counts as a wall when its U
+    condition is one of wallConditions, or fixedValue with the value
+    uniform (0 0 0).
+
+SourceFiles
+    sphWallPatches.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphWallPatches_H
+#define sphWallPatches_H
+
+#include "polyMesh.H"
+#include "boolList.H"
+
+namespace Foam
+{
+namespace sphWallPatches
+{
+
+//- The U conditions that make a patch a wall
+extern const wordList wallConditions;
+
+//- A flag per patch of the mesh (the same on every rank)
+boolList select(const polyMesh& mesh);
+
+} // End namespace sphWallPatches
+} // End namespace Foam
+
+#endif

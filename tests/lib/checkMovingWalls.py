@@ -1,0 +1,182 @@
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+"""Checks of a run whose walls move (constant/dynamicMeshDict).
+
+    checkMovingWalls.py rigid NAME SPHCASE MESHCASE TOL
+        At every time sphFoam wrote, its boundary particles
+        (uniform/sphBoundary/position) are where OpenFOAM's own motion
+        solver puts the mesh: the rigid transformation that takes
+        MESHCASE's constant/polyMesh/points to its <time>/polyMesh/points
+        (moveDynamicMesh's, fitted by least squares, Kabsch), applied to
+        the particles' places at the first time, within TOL metres. One
+        PASS/FAIL line.
+
+    checkMovingWalls.py inside NAME SPHCASE MESHCASE MARGIN
+        At every time, every fluid particle taken back into the tank's
+        frame (the inverse of that transformation) lies inside the mesh's
+        bounding polygon of its wall faces' points (2D: the plane normal to
+        the empty direction), no farther out than MARGIN. One line.
+
+    checkMovingWalls.py comoving NAME SPHCASE VX VY VZ H TOL
+        A tank moving at the uniform velocity V with water that starts at
+        V: at every time after the first the water's velocity relative to
+        the tank is below TOL sqrt(g H), and the boundary particles have
+        moved by V t exactly (to 1e-9 m). One line each.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+
+import foamfields as ff
+
+
+def points(path):
+    return np.array(ff.read_vectors(path))
+
+
+def mesh_points(case, time):
+    d = "constant" if time is None else time
+    return points(os.path.join(case, d, "polyMesh", "points"))
+
+
+def kabsch(a, b):
+    """Rotation R and translation t with b = R a + t (least squares)."""
+    ca, cb = a.mean(axis=0), b.mean(axis=0)
+    h = (a - ca).T @ (b - cb)
+    u, _, vt = np.linalg.svd(h)
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    D = np.diag([1.0, 1.0, d])
+    r = vt.T @ D @ u.T
+    return r, cb - r @ ca
+
+
+def boundary_positions(case, time):
+    return points(os.path.join(case, time, "uniform", "sphBoundary",
+                               "position"))
+
+
+def written_times(case):
+    return [t for t in ff.times(case)
+            if os.path.exists(os.path.join(case, t, "uniform", "sphBoundary",
+                                           "position"))
+            or os.path.exists(os.path.join(case, t, "uniform", "sphBoundary",
+                                           "position.gz"))]
+
+
+def rigid(name, sph, meshcase, tol):
+    p0 = mesh_points(meshcase, None)
+    times = written_times(sph)
+    b0 = boundary_positions(sph, times[0])
+    worst, where, n = 0.0, None, 0
+    for t in times[1:]:
+        if not os.path.isdir(os.path.join(meshcase, t, "polyMesh")):
+            print("FAIL %s: no moved mesh at time %s in %s" % (name, t,
+                                                             meshcase))
+            return
+        r, c = kabsch(p0, mesh_points(meshcase, t))
+        expect = b0 @ r.T + c
+        err = np.abs(boundary_positions(sph, t) - expect).max()
+        if err > worst:
+            worst, where = err, t
+        n += 1
+    ok = n > 0 and worst <= tol
+    print("%s %s (%d times, %d boundary particles, largest difference "
+          "%.3g m at t = %s)" % ("PASS" if ok else "FAIL", name, n, len(b0),
+                                 worst, where))
+
+
+def inside(name, sph, meshcase, margin):
+    from matplotlib.path import Path
+    p0 = mesh_points(meshcase, None)
+    lo, hi = p0.min(axis=0), p0.max(axis=0)
+    empty = int(np.argmin(hi - lo))
+    plane = [k for k in range(3) if k != empty]
+    # The outline of the tank: the convex hull of its points in the plane
+    # (the tutorial's tank is convex)
+    xy = p0[:, plane]
+    hull = convex_hull(xy)
+    outline = Path(hull)
+    times = written_times(sph)
+    worst, where, n = 0.0, None, 0
+    for t in times:
+        r, c = kabsch(p0, mesh_points(meshcase, t)) \
+            if t != times[0] else (np.eye(3), np.zeros(3))
+        x = np.array(ff.cloud(sph, t)["position"])
+        # r is orthogonal: x = r b + c, so b = r^T (x - c)
+        q = ((x - c) @ r)[:, plane]
+        out = ~outline.contains_points(q)
+        if out.any():
+            d = distance_outside(q[out], hull)
+            if d.max() > worst:
+                worst, where = d.max(), t
+        n += 1
+    ok = worst <= margin and n > 0
+    print("%s %s (%d times, farthest out of the tank %.3g m%s)" % (
+        "PASS" if ok else "FAIL", name, n, worst,
+        "" if where is None else " at t = %s" % where))
+
+
+def convex_hull(pts):
+    pts = sorted(set(map(tuple, np.round(pts, 12))))
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def distance_outside(q, hull):
+    d = np.full(len(q), np.inf)
+    for a, b in zip(hull, np.roll(hull, -1, axis=0)):
+        ab = b - a
+        s = np.clip(((q - a) @ ab) / (ab @ ab), 0, 1)
+        d = np.minimum(d, np.linalg.norm(q - (a + s[:, None] * ab), axis=1))
+    return d
+
+
+def comoving(name, sph, v, H, tol):
+    times = written_times(sph)
+    v = np.array(v)
+    scale = math.sqrt(9.81 * H)
+    worst, where = 0.0, None
+    for t in times[1:]:
+        u = np.array(ff.cloud(sph, t)["U"])
+        rel = np.linalg.norm(u - v, axis=1).max() / scale
+        if rel > worst:
+            worst, where = rel, t
+    ok = worst <= tol and len(times) > 1
+    print("%s %s: water at rest in the moving tank (largest |u - V| %.3g "
+          "sqrt(g H) at t = %s, %d times)" % ("PASS" if ok else "FAIL", name,
+                                              worst, where, len(times) - 1))
+    b0 = boundary_positions(sph, times[0])
+    moved = 0.0
+    for t in times[1:]:
+        expect = b0 + float(t) * v
+        moved = max(moved, np.abs(boundary_positions(sph, t)
+                                  - expect).max())
+    ok = moved <= 1e-9
+    print("%s %s: boundary particles moved by V t (largest difference "
+          "%.3g m)" % ("PASS" if ok else "FAIL", name, moved))
+
+
+if __name__ == "__main__":
+    mode, name = sys.argv[1], sys.argv[2]
+    if mode == "rigid":
+        rigid(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
+    elif mode == "inside":
+        inside(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
+    elif mode == "comoving":
+        comoving(name, sys.argv[3], [float(x) for x in sys.argv[4:7]],
+                 float(sys.argv[7]), float(sys.argv[8]))
+    else:
+        sys.exit("unknown mode " + mode)

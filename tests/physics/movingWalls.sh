@@ -1,0 +1,189 @@
+#!/bin/bash
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+#
+# Walls that move as constant/dynamicMeshDict moves the mesh for interFoam
+# (OpenFOAM's solidBody motion solver and its motion functions):
+# - OpenFOAM's own sloshingTank2D, unchanged but for its length and
+#   write interval (dx = 0.5 m, 4 s, writes every 0.5 s): its tank is a
+#   patch with movingWallVelocity on U, so a wall; the SDA roll, heave and
+#   sway move the boundary particles where moveDynamicMesh moves the mesh
+#   (the rigid transformation fitted to its points, to 1e-9 m); no fluid
+#   particle leaves the tank; mass exact; 1 and 2 threads, and a restart
+#   at 2 s in the middle of the motion, give the same files bit for bit.
+# - Galilean invariance: the hydrostatic tank moving at 0.5 m/s
+#   (linearMotion) with its water started at that speed (0/U) stays at
+#   rest in the tank (relative speed below 2 % of sqrt(g H)), its wall
+#   particles moved by V t; the same with the symplectic scheme and mdbc.
+# - Bad input: a motion solver sphFoam cannot follow, a cellZone the mesh
+#   has not, an unknown motion function.
+. "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
+plan 18
+
+foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
+
+# sloshingCase NAME: OpenFOAM's case with the tutorial's sphProperties,
+# meshed and set; prints its directory
+sloshingCase()
+{
+    local c="$testRunDir/movingWalls_$1"
+    rm -rf "$c"
+    mkdir -p "$c"
+    cp -r "$foamCase/0" "$foamCase/constant" "$foamCase/system" "$c/"
+    cp "$tutorials/sloshingTank2D/constant/sphProperties" "$c/constant/"
+    setEntry "$c" constant/sphProperties dx 0.5
+    setEntry "$c" system/controlDict endTime 4
+    setEntry "$c" system/controlDict writeInterval 0.5
+    setEntry "$c" system/controlDict writeCompression off
+    (
+        cd "$c" || exit 1
+        m4 system/blockMeshDict.m4 > system/blockMeshDict
+        blockMesh > log.blockMesh 2>&1 || exit 1
+        cp 0/alpha.water.orig 0/alpha.water
+        setFields > log.setFields 2>&1 || exit 1
+    ) || { echo "sloshingCase: $1 failed" 1>&2; return 1; }
+    echo "$c"
+}
+
+# sameTime NAME A B TIME: every sphFoam file of TIME the same
+sameTime()
+{
+    local a="$2/$4" b="$3/$4"
+    if [ ! -d "$a/lagrangian/sphCloud" ] || [ ! -d "$b/lagrangian/sphCloud" ]
+    then
+        fail "$1" "no cloud at time $4"
+        return
+    fi
+    sameFiles "$1" "$a" "$b" 10 \
+        $(cd "$a" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
+            uniform/sphState)
+}
+
+# restartAt NAME CASE HALF: the case run to HALF, then on to its endTime
+restartAt()
+{
+    local c="$2" end
+    end="$(foamDictionary -entry endTime -value "$c/system/controlDict")"
+    setEntry "$c" system/controlDict endTime "$3"
+    runSolver "$c" || { fail "$1" "first half: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
+    mv "$c/log.sphFoam" "$c/log.sphFoam.first"
+    setEntry "$c" system/controlDict endTime "$end"
+    setEntry "$c" system/controlDict startFrom latestTime
+    runSolver "$c" || { fail "$1" "second half: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
+}
+
+# --- OpenFOAM's sloshingTank2D
+one="$(sloshingCase threads1)" || exit 1
+two="$(sloshingCase threads2)" || exit 1
+half="$(sloshingCase restart)" || exit 1
+if OMP_NUM_THREADS=1 runSolver "$one"
+then
+    pass "sloshingTank2D runs (tank of type patch, SDA motion)"
+else
+    fail "sloshingTank2D runs" "$(grep -A4 "FOAM FATAL" "$one/log.sphFoam" | head -n 6)"
+fi
+if grep -q "^Wall motion SDA of the mesh (constant/dynamicMeshDict), wall patches 1(walls)" \
+    "$one/log.sphFoam"
+then
+    pass "sloshingTank2D: the log names the motion and the moving walls"
+else
+    fail "sloshingTank2D: the log names the motion" \
+        "$(grep -i "motion" "$one/log.sphFoam" | head -n 3)"
+fi
+
+# OpenFOAM's own motion solver moves the mesh of the same case
+mesh="$testRunDir/movingWalls_moveDynamicMesh"
+rm -rf "$mesh"
+cp -r "$one" "$mesh"
+rm -rf "$mesh"/[1-9]* "$mesh"/0.[0-9]*
+setEntry "$mesh" system/controlDict writePrecision 17
+(cd "$mesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+runChecker "sloshingTank2D: particles follow OpenFOAM" \
+    "$testLib/checkMovingWalls.py" rigid \
+    "sloshingTank2D: boundary particles where OpenFOAM's moveDynamicMesh puts the walls" \
+    "$one" "$mesh" 1e-9
+runChecker "sloshingTank2D: inside" "$testLib/checkMovingWalls.py" inside \
+    "sloshingTank2D: no fluid particle outside the moving tank" \
+    "$one" "$mesh" 0
+runChecker "sloshingTank2D: mass" "$testLib/checkMassExact.py" \
+    "sloshingTank2D: mass exact at every write" "$one"
+if grep -q "^Lost " "$one/log.sphFoam"
+then
+    fail "sloshingTank2D: no particle lost" "$(grep "^Lost " "$one/log.sphFoam" | head -n 2)"
+else
+    pass "sloshingTank2D: no particle lost"
+fi
+
+OMP_NUM_THREADS=2 check "sloshingTank2D on 2 threads" runSolver "$two"
+sameTime "sloshingTank2D: 1 and 2 threads give the same files" \
+    "$one" "$two" 4
+if OMP_NUM_THREADS=2 restartAt "sloshingTank2D: restart" "$half" 2
+then
+    sameTime "sloshingTank2D: restart at 2 s equals the uninterrupted run" \
+        "$one" "$half" 4
+else
+    fail "sloshingTank2D: restart at 2 s equals the uninterrupted run" "run failed"
+fi
+
+# --- Galilean invariance: a tank and its water moving at 0.5 m/s
+comovingCase()
+{
+    local c
+    c="$(prepareCase "$tutorials/hydrostaticTank" "movingWalls_$1")" || return 1
+    cat > "$c/constant/dynamicMeshDict" <<'EOF'
+FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      dynamicMeshDict;
+}
+dynamicFvMesh   dynamicMotionSolverFvMesh;
+motionSolver    solidBody;
+solidBodyMotionFunction linearMotion;
+velocity        (0.5 0 0);
+EOF
+    setEntry "$c" 0/U internalField "uniform (0.5 0 0)"
+    setEntry "$c" system/controlDict endTime 1
+    echo "$c"
+}
+comoving="$(comovingCase linear)" || exit 1
+if runSolver "$comoving"
+then
+    pass "moving tank runs"
+else
+    fail "moving tank runs" "$(grep -A4 "FOAM FATAL" "$comoving/log.sphFoam" | head -n 6)"
+fi
+runChecker "moving tank" "$testLib/checkMovingWalls.py" comoving \
+    "moving tank" "$comoving" 0.5 0 0 0.3 0.02
+comovingMdbc="$(comovingCase symplecticMdbc)" || exit 1
+setEntry "$comovingMdbc" constant/sphProperties timeScheme symplectic
+setEntry "$comovingMdbc" constant/sphProperties boundary mdbc
+if runSolver "$comovingMdbc"
+then
+    pass "moving tank runs (symplectic, mdbc)"
+else
+    fail "moving tank runs (symplectic, mdbc)" "$(grep -A4 "FOAM FATAL" "$comovingMdbc/log.sphFoam" | head -n 6)"
+fi
+runChecker "moving tank, symplectic, mdbc" "$testLib/checkMovingWalls.py" \
+    comoving "moving tank (symplectic, mdbc)" "$comovingMdbc" 0.5 0 0 0.3 0.02
+
+# --- Bad input
+badMotion()
+{
+    local name="$1" entry="$2" value="$3" c
+    shift 3
+    c="$testRunDir/movingWalls_bad_${name// /_}"
+    rm -rf "$c"
+    cp -r "$comoving" "$c"
+    rm -rf "$c"/[1-9]* "$c"/0.[0-9]*
+    setEntry "$c" constant/dynamicMeshDict "$entry" "$value"
+    expectFailure "bad input: $name" "$c" "$@"
+}
+badMotion "motion solver sphFoam cannot follow" motionSolver \
+    displacementLaplacian "motionSolver displacementLaplacian" \
+    "dynamicMeshDict" "solidBody"
+badMotion "cellZone not in the mesh" cellZone tank \
+    "cellZone tank is not in the mesh" "dynamicMeshDict"
+badMotion "unknown motion function" solidBodyMotionFunction wobble \
+    "Unknown solidBodyMotionFunction type wobble" "linearMotion" "SDA"
