@@ -10,7 +10,8 @@
 #   sway move the boundary particles where moveDynamicMesh moves the mesh
 #   (the rigid transformation fitted to its points, to 1e-9 m); no fluid
 #   particle leaves the tank; mass exact; 1 and 2 threads, and a restart
-#   at 2 s in the middle of the motion, give the same files bit for bit.
+#   at 2 s in the middle of the motion, give the same files bit for bit;
+#   so do 2 and 3 MPI ranks, the tank moving across their split.
 # - Galilean invariance: the hydrostatic tank moving at 0.5 m/s
 #   (linearMotion) with its water started at that speed (0/U) stays at
 #   rest in the tank (relative speed below 2 % of sqrt(g H)), its wall
@@ -18,7 +19,7 @@
 # - Bad input: a motion solver sphFoam cannot follow, a cellZone the mesh
 #   has not, an unknown motion function.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 18
+plan 20
 
 foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
 
@@ -124,6 +125,30 @@ then
 else
     fail "sloshingTank2D: restart at 2 s equals the uninterrupted run" "run failed"
 fi
+
+# In parallel: 2 and 3 ranks (the tank moving across the split along y)
+# write the serial run's particles, bit for bit
+for n in 2 3
+do
+    par="$(sloshingCase "ranks$n")" || exit 1
+    cat > "$par/system/decomposeParDict" <<EOF2
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $n;
+method          simple;
+coeffs          { n (1 $n 1); order xyz; }
+EOF2
+    decomposePar -case "$par" -force > "$par/log.decomposePar" 2>&1
+    if OMP_NUM_THREADS=1 runParallel "$par" "$n" \
+        && grep -qw "^End" "$par/log.sphFoam"
+    then
+        runChecker "sloshingTank2D: $n ranks" "$testLib/checkSameParticles.py" \
+            "sloshingTank2D: $n ranks give the serial run's particles at 4 s" \
+            "$one" "$par" 4
+    else
+        fail "sloshingTank2D: $n ranks give the serial run's particles" \
+            "$(grep -A4 "FATAL" "$par/log.sphFoam" | head -n 6)"
+    fi
+done
 
 # --- Galilean invariance: a tank and its water moving at 0.5 m/s
 comovingCase()

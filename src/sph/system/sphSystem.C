@@ -103,9 +103,14 @@ Foam::sphSystem::sphSystem
     }
     if (wallMotion)
     {
-        // Every rank holds every boundary particle, owned where it is
+        // Every rank holds every boundary particle, owned where it is (the
+        // seeded or restarted densities are every rank's already)
         wallMotion->setReference(boundary);
-        placeWalls(startTime);
+        wallSpeed = wallMotion->place(boundary, startTime);
+        if (decomposition)
+        {
+            decomposition->setBoundaryOwners(boundary);
+        }
     }
     else if (decomposition)
     {
