@@ -17,6 +17,14 @@
         bounding polygon of its wall faces' points (2D: the plane normal to
         the empty direction), no farther out than MARGIN. One line.
 
+    checkMovingWalls.py displaced NAME SPHCASE MESHCASE AXIS AT TOL
+        A wall patch moved by its pointDisplacement condition (the plane
+        AXIS = AT at rest, e.g. a piston): at every time sphFoam wrote, its
+        boundary particles (those behind the plane, within the patch's
+        extent in the other directions) have moved by what OpenFOAM's
+        moveDynamicMesh moved the patch's points (their mean displacement;
+        a piston's points move alike), within TOL metres. One line.
+
     checkMovingWalls.py comoving NAME SPHCASE VX VY VZ H TOL
         A tank moving at the uniform velocity V with water that starts at
         V: at every time after the first the water's velocity relative to
@@ -144,6 +152,37 @@ def distance_outside(q, hull):
     return d
 
 
+def displaced(name, sph, meshcase, axis, at, tol):
+    p0 = mesh_points(meshcase, None)
+    onPatch = np.abs(p0[:, axis] - at) < 1e-9
+    others = [k for k in range(3) if k != axis]
+    lo, hi = p0[onPatch].min(axis=0), p0[onPatch].max(axis=0)
+    times = written_times(sph)
+    b0 = boundary_positions(sph, times[0])
+    behind = b0[:, axis] < at
+    for k in others:
+        span = hi[k] - lo[k]
+        if span > 0:
+            behind &= (b0[:, k] > lo[k]) & (b0[:, k] < hi[k])
+    worst, where, n, largest = 0.0, None, 0, 0.0
+    for t in times[1:]:
+        if not os.path.isdir(os.path.join(meshcase, t, "polyMesh")):
+            print("FAIL %s: no moved mesh at time %s" % (name, t))
+            return
+        d = (mesh_points(meshcase, t) - p0)[onPatch].mean(axis=0)
+        moved = boundary_positions(sph, t)[behind] - b0[behind]
+        err = np.abs(moved - d).max()
+        largest = max(largest, np.linalg.norm(d))
+        if err > worst:
+            worst, where = err, t
+        n += 1
+    ok = n > 0 and behind.sum() > 0 and worst <= tol and largest > 0
+    print("%s %s (%d particles, %d times, the patch moved up to %.3g m, "
+          "largest difference %.3g m at t = %s)"
+          % ("PASS" if ok else "FAIL", name, behind.sum(), n, largest, worst,
+             where))
+
+
 def comoving(name, sph, v, H, tol):
     times = written_times(sph)
     v = np.array(v)
@@ -175,6 +214,9 @@ if __name__ == "__main__":
         rigid(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
     elif mode == "inside":
         inside(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
+    elif mode == "displaced":
+        displaced(name, sys.argv[3], sys.argv[4], int(sys.argv[5]),
+                  float(sys.argv[6]), float(sys.argv[7]))
     elif mode == "comoving":
         comoving(name, sys.argv[3], [float(x) for x in sys.argv[4:7]],
                  float(sys.argv[7]), float(sys.argv[8]))

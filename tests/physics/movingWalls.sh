@@ -16,10 +16,14 @@
 #   (linearMotion) with its water started at that speed (0/U) stays at
 #   rest in the tank (relative speed below 2 % of sqrt(g H)), its wall
 #   particles moved by V t; the same with the symplectic scheme and mdbc.
-# - Bad input: a motion solver sphFoam cannot follow, a cellZone the mesh
-#   has not, an unknown motion function.
+# - OpenFOAM's waveMakerPiston (dx = 2 cm, 1 s): the paddle's particles
+#   move as moveDynamicMesh moves the paddle's points (its waveMaker
+#   condition in 0/pointDisplacement), to 1e-12 m.
+# - Bad input: a motion solver sphFoam cannot follow, a displacement
+#   solver without 0/pointDisplacement, a cellZone the mesh has not, an
+#   unknown motion function.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 20
+plan 23
 
 foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
 
@@ -44,20 +48,6 @@ sloshingCase()
         setFields > log.setFields 2>&1 || exit 1
     ) || { echo "sloshingCase: $1 failed" 1>&2; return 1; }
     echo "$c"
-}
-
-# sameTime NAME A B TIME: every sphFoam file of TIME the same
-sameTime()
-{
-    local a="$2/$4" b="$3/$4"
-    if [ ! -d "$a/lagrangian/sphCloud" ] || [ ! -d "$b/lagrangian/sphCloud" ]
-    then
-        fail "$1" "no cloud at time $4"
-        return
-    fi
-    sameFiles "$1" "$a" "$b" 10 \
-        $(cd "$a" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
-            uniform/sphState)
 }
 
 # restartAt NAME CASE HALF: the case run to HALF, then on to its endTime
@@ -116,12 +106,12 @@ else
 fi
 
 OMP_NUM_THREADS=2 check "sloshingTank2D on 2 threads" runSolver "$two"
-sameTime "sloshingTank2D: 1 and 2 threads give the same files" \
-    "$one" "$two" 4
+sameResults "sloshingTank2D: 1 and 2 threads give the same files" \
+    "$one" "$two" 4 10
 if OMP_NUM_THREADS=2 restartAt "sloshingTank2D: restart" "$half" 2
 then
-    sameTime "sloshingTank2D: restart at 2 s equals the uninterrupted run" \
-        "$one" "$half" 4
+    sameResults "sloshingTank2D: restart at 2 s equals the uninterrupted run" \
+        "$one" "$half" 4 10
 else
     fail "sloshingTank2D: restart at 2 s equals the uninterrupted run" "run failed"
 fi
@@ -193,6 +183,41 @@ fi
 runChecker "moving tank, symplectic, mdbc" "$testLib/checkMovingWalls.py" \
     comoving "moving tank (symplectic, mdbc)" "$comovingMdbc" 0.5 0 0 0.3 0.02
 
+# --- OpenFOAM's waveMakerPiston: the paddle (a patch with
+# movingWallVelocity on U) moves as its waveMaker condition in
+# 0/pointDisplacement moves its points, to round-off; the flume's far end
+# (waveVelocity with shallowWaterAbsorption in constant/waveProperties) is
+# a wall
+piston="$testRunDir/movingWalls_waveMakerPiston"
+rm -rf "$piston"
+cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerPiston" "$piston"
+cp "$tutorials/sloshingTank2D/constant/sphProperties" "$piston/constant/"
+setEntry "$piston" constant/sphProperties dx 0.02
+setEntry "$piston" system/controlDict endTime 1
+setEntry "$piston" system/controlDict writeInterval 0.25
+(
+    cd "$piston" || exit 1
+    cp -r 0.orig 0
+    blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1
+)
+if runSolver "$piston" && grep -q "^Wall patch leftwall moves as its waveMaker condition" \
+    "$piston/log.sphFoam"
+then
+    pass "waveMakerPiston runs, the paddle moved by its waveMaker condition"
+else
+    fail "waveMakerPiston runs" "$(grep -A4 "FATAL" "$piston/log.sphFoam" | head -n 6)"
+fi
+pistonMesh="$testRunDir/movingWalls_waveMakerPistonMesh"
+rm -rf "$pistonMesh"
+cp -r "$piston" "$pistonMesh"
+rm -rf "$pistonMesh"/[1-9]* "$pistonMesh"/0.[0-9]*
+setEntry "$pistonMesh" system/controlDict writePrecision 17
+setEntry "$pistonMesh" system/controlDict libs "(waveModels)"
+(cd "$pistonMesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+runChecker "waveMakerPiston: paddle" "$testLib/checkMovingWalls.py" \
+    displaced "waveMakerPiston: paddle particles moved as moveDynamicMesh moves the paddle" \
+    "$piston" "$pistonMesh" 0 0 1e-12
+
 # --- Bad input
 badMotion()
 {
@@ -206,8 +231,10 @@ badMotion()
     expectFailure "bad input: $name" "$c" "$@"
 }
 badMotion "motion solver sphFoam cannot follow" motionSolver \
-    displacementLaplacian "motionSolver displacementLaplacian" \
-    "dynamicMeshDict" "solidBody"
+    rigidBodyMotion "motionSolver rigidBodyMotion" \
+    "dynamicMeshDict" "solidBody" "displacementLaplacian"
+badMotion "displacement solver without pointDisplacement" motionSolver \
+    displacementLaplacian "pointDisplacement" "which the case does not have"
 badMotion "cellZone not in the mesh" cellZone tank \
     "cellZone tank is not in the mesh" "dynamicMeshDict"
 badMotion "unknown motion function" solidBodyMotionFunction wobble \

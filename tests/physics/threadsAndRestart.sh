@@ -17,20 +17,6 @@ halfTime=0.05
 
 makeCase() { damBreakCase "$1" "$2" "$halfTime"; }
 
-# sameResults NAME CASE_A CASE_B TIME: every sphFoam file of TIME equal
-sameResults()
-{
-    local name="$1" a="$2/$4" b="$3/$4"
-    if [ ! -d "$a/lagrangian/sphCloud" ] || [ ! -d "$b/lagrangian/sphCloud" ]
-    then
-        fail "$name" "no cloud at time $4"
-        return
-    fi
-    sameFiles "$name" "$a" "$b" 12 \
-        $(cd "$a" && ls -d lagrangian/sphCloud/* uniform/sphBoundary/* \
-            uniform/sphState)
-}
-
 # allKept NAME CASE: mass exact, i.e. every seeded particle (each of fixed
 # mass) still there at the end of the run in CASE
 allKept()

@@ -15,6 +15,36 @@
 
 using namespace Foam;
 
+namespace
+{
+
+//- n particles spread at random over the box lo-hi, at rest, ids 0..n-1
+sphParticles randomParticles
+(
+    const label n,
+    const point& lo,
+    const point& hi,
+    const label seed
+)
+{
+    Random rnd(seed);
+    sphParticles p;
+    p.setSize(n);
+    forAll(p.r, i)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            p.r[i][d] = lo[d] + (hi[d] - lo[d])*rnd.sample01<scalar>();
+        }
+        p.u[i] = p.uPrev[i] = Zero;
+        p.rho[i] = p.rhoPrev[i] = p.m[i] = 1;
+        p.id[i] = i;
+    }
+    return p;
+}
+
+}
+
 TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
 {
     // Candidates of the support-size cells' ranges, by dimension
@@ -22,24 +52,11 @@ TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
     for (const label nDims : {2, 3})
     for (const label xDivisions : {1, 4})
     {
-        Random rnd(17 + nDims);
         const label n = 3000;
         const scalar support = 0.07;
         const point lo(-0.1, 0.2, 0);
         const point hi(0.5, 0.55, nDims == 3 ? 0.3 : 0);
-
-        sphParticles p;
-        p.setSize(n);
-        forAll(p.r, i)
-        {
-            for (direction d = 0; d < 3; ++d)
-            {
-                p.r[i][d] = lo[d] + (hi[d] - lo[d])*rnd.sample01<scalar>();
-            }
-            p.u[i] = p.uPrev[i] = Zero;
-            p.rho[i] = p.rhoPrev[i] = p.m[i] = 1;
-            p.id[i] = i;
-        }
+        sphParticles p(randomParticles(n, lo, hi, 17 + nDims));
         const pointField original(p.r);
 
         cellLinkedList cells(boundBox(lo, hi), support, xDivisions);
@@ -144,5 +161,103 @@ TEST_CASE("cell-linked list neighbours equal brute force", "[neighbours]")
             const scalar most = nDims == 2 ? 0.75 : 0.62;
             CHECK(candidatesNear < most*wideCandidates[nDims]);
         }
+    }
+}
+
+
+// A grid grown round the box of the particles (as for moving walls), its
+// cells anchored at the box's corner, visits the same ranges of the same
+// particles in the same order as the grid over the box alone; and a grid
+// that does not hold every particle still finds every neighbour (those
+// beyond it are clamped into its edge cells).
+TEST_CASE("cell-linked list anchored and grown, and beyond its box", "[neighbours]")
+{
+    for (const label nDims : {2, 3})
+    for (const label xDivisions : {1, 4})
+    {
+        const label n = 2000;
+        const scalar support = 0.07;
+        const point lo(-0.1, 0.2, 0);
+        const point hi(0.5, 0.55, nDims == 3 ? 0.3 : 0);
+        sphParticles p(randomParticles(n, lo, hi, 5 + nDims + xDivisions));
+        sphParticles q(p);
+
+        cellLinkedList cells(boundBox(lo, hi), support, xDivisions);
+        const point grownLo(lo - vector(0.31, 0.23, nDims == 3 ? 0.17 : 0));
+        const point grownHi(hi + vector(0.4, 0.12, nDims == 3 ? 0.2 : 0));
+        cellLinkedList grown
+        (
+            boundBox(grownLo, grownHi), support, xDivisions, &lo
+        );
+        cells.build(p);
+        grown.build(q);
+        REQUIRE(grown.nCells().x() > cells.nCells().x());
+        REQUIRE(q.id == p.id);
+        REQUIRE(grown.origin() == cells.origin());
+
+        const auto ranges = [&]
+        (
+            const cellLinkedList& c, const sphParticles& s, const label i
+        )
+        {
+            DynamicList<label> out;
+            const auto keep = [&](const label jBegin, const label jEnd)
+            {
+                if (jEnd > jBegin)
+                {
+                    out.append(jBegin);
+                    out.append(jEnd);
+                }
+            };
+            c.forNeighbourRangesNear(s.cell[i], s.r[i], support, keep);
+            out.append(-1);
+            c.forNeighbourRanges(s.cell[i], keep);
+            return labelList(std::move(out));
+        };
+        label differ = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            differ += (ranges(cells, p, i) != ranges(grown, q, i));
+        }
+        CHECK(differ == 0);
+
+        // The box's own grid over half of it: the rest is beyond
+        const point mid(0.5*(lo + hi));
+        cellLinkedList half
+        (
+            boundBox(lo, point(mid.x(), mid.y(), hi.z())), support,
+            xDivisions
+        );
+        sphParticles h(p);
+        half.build(h);
+        label missed = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            std::set<label> found, brute;
+            half.forNeighbourRangesNear
+            (
+                h.cell[i], h.r[i], support,
+                [&](const label jBegin, const label jEnd)
+                {
+                    for (label j = jBegin; j < jEnd; ++j)
+                    {
+                        if (j != i && mag(h.r[i] - h.r[j]) < support)
+                        {
+                            found.insert(h.id[j]);
+                        }
+                    }
+                }
+            );
+            for (label j = 0; j < n; ++j)
+            {
+                if (j != i && mag(h.r[i] - h.r[j]) < support)
+                {
+                    brute.insert(h.id[j]);
+                }
+            }
+            missed += (found != brute);
+        }
+        INFO(nDims << "D, " << xDivisions << " cells per support in x");
+        CHECK(missed == 0);
     }
 }

@@ -9,6 +9,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "IOmanip.H"
 #include "sphWallPressure.H"
+#include "sphWallMotion.H"
 
 namespace Foam
 {
@@ -35,7 +36,8 @@ Foam::functionObjects::sphProbes::sphProbes
 :
     fvMeshFunctionObject(name, runTime, dict),
     warned_(false),
-    wallForce_(true)
+    wallForce_(true),
+    fixedLocations_(true)
 {
     read(dict);
 }
@@ -65,6 +67,7 @@ bool Foam::functionObjects::sphProbes::read(const dictionary& dict)
             << exit(FatalIOError);
     }
     wallForce_ = (wall == "force");
+    fixedLocations_ = dict.getOrDefault<bool>("fixedLocations", true);
     files_.clear();
     return true;
 }
@@ -109,15 +112,23 @@ bool Foam::functionObjects::sphProbes::write()
     (
         locations_.size(), sphSampling::sample{0, 0, Zero, 0}
     );
+    // Locations that move with a mesh moving as a whole
+    const bool moving =
+        !fixedLocations_ && s->wallMotion && s->wallMotion->wholeMesh();
+    const septernion T
+    (
+        moving ? s->wallMotion->transformation(0, s->wallTime) : septernion::I
+    );
     forAll(locations_, i)
     {
-        if (!sphSampling::evaluates(*s, locations_[i]))
+        const point x = moving ? T.transformPoint(locations_[i]) : locations_[i];
+        if (!sphSampling::evaluates(*s, x))
         {
             continue;
         }
-        values[i] = sphSampling::interpolate(*s, locations_[i]);
+        values[i] = sphSampling::interpolate(*s, x);
         scalar p;
-        if (wallForce_ && sphWallPressure::atWall(*s, locations_[i], p))
+        if (wallForce_ && sphWallPressure::atWall(*s, x, p))
         {
             values[i].p = p;
         }

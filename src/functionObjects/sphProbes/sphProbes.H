@@ -18,6 +18,11 @@ Description
     extrapolated to the wall (sphSampling). Away from walls both are the
     kernel-weighted values of the particles.
 
+    As OpenFOAM's probes, the locations stay fixed in space unless
+    fixedLocations is false: then, where the walls move with the whole mesh
+    (constant/dynamicMeshDict), each location moves with them (a sensor on
+    a moving tank's wall).
+
     Usage, as for probes:
     \verbatim
     wallSensors
@@ -28,6 +33,7 @@ Description
         writeControl    timeStep;
         writeInterval   1;
         wallPressure    force;      // or fit; optional, default force
+        fixedLocations  true;       // optional; false: move with the mesh
     }
     \endverbatim
 
@@ -57,6 +63,9 @@ class sphProbes
     bool warned_;
     //- Pressure at wall points as the force on the wall (else the fit)
     bool wallForce_;
+
+    //- Whether the locations stay in space (else move with the mesh)
+    bool fixedLocations_;
     wordList fields_;
     HashPtrTable<OFstream> files_;
 

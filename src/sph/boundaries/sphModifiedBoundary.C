@@ -69,47 +69,68 @@ Foam::sphLinearFit::result Foam::sphModifiedBoundary::fitPressure
 }
 
 
-void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
+namespace
 {
+
+//- The densities and velocities of every boundary particle; Moving: the
+//  walls move (each particle's wall velocity), else they stand still
+template<bool Moving, class Kernel>
+void updateAll(Foam::sphSystem& s, const Kernel& K)
+{
+    using namespace Foam;
     sphParticles& B = s.boundary;
     const label nB = B.size();
     const scalar rho0 = s.eos.rho0();
-    const bool moving = B.uWall.size() == nB;
 
+    // Dynamic chunks: the ghost nodes in water, which have work, lie
+    // together in the particle order (each fit is one particle's, so the
+    // schedule does not change the result)
+    #pragma omp parallel for schedule(dynamic, 64)
+    for (label i = 0; i < nB; ++i)
+    {
+        const point ghost = 2*B.wallPoint[i] - B.r[i];
+        vector uGhost;
+        const sphLinearFit::result p = fit(s, K, ghost, &uGhost);
+        const scalar pb = p.at(B.r[i] - ghost);
+        const scalar rho = pb > 0 ? s.eos.rho(pb) : rho0;
+        B.rho[i] = max(rho, rho0);
+        B.rhoPrev[i] = B.rho[i];
+
+        // The fluid's velocity onto the wall mirrored: a particle moving
+        // onto it meets its image moving against it (no penetration);
+        // moving away, and tangentially, the wall keeps its own velocity
+        // (English et al. 2021, relative to a moving wall)
+        const vector n = normalised(ghost - B.r[i]);
+        if constexpr (Moving)
+        {
+            const vector& uw = B.uWall[i];
+            B.u[i] = uw - min((uGhost - uw) & n, scalar(0))*n;
+        }
+        else
+        {
+            B.u[i] = -min(uGhost & n, scalar(0))*n;
+        }
+    }
+}
+
+}
+
+
+void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
+{
+    const bool moving = s.boundary.uWall.size() == s.boundary.size();
     withKernel
     (
         s.kernel(),
         [&](const auto& K)
         {
-            // Dynamic chunks: the ghost nodes in water, which have work,
-            // lie together in the particle order (each fit is one
-            // particle's, so the schedule does not change the result)
-            #pragma omp parallel for schedule(dynamic, 64)
-            for (label i = 0; i < nB; ++i)
+            if (moving)
             {
-                const point ghost = 2*B.wallPoint[i] - B.r[i];
-                vector uGhost;
-                const sphLinearFit::result p = fit(s, K, ghost, &uGhost);
-                const scalar pb = p.at(B.r[i] - ghost);
-                const scalar rho = pb > 0 ? s.eos.rho(pb) : rho0;
-                B.rho[i] = max(rho, rho0);
-                B.rhoPrev[i] = B.rho[i];
-
-                // The fluid's velocity onto the wall mirrored: a particle
-                // moving onto it meets its image moving against it (no
-                // penetration); moving away, and tangentially, the wall
-                // keeps its own velocity (English et al. 2021, relative to
-                // a moving wall)
-                const vector n = normalised(ghost - B.r[i]);
-                if (moving)
-                {
-                    const vector& uw = B.uWall[i];
-                    B.u[i] = uw - min((uGhost - uw) & n, scalar(0))*n;
-                }
-                else
-                {
-                    B.u[i] = -min(uGhost & n, scalar(0))*n;
-                }
+                updateAll<true>(s, K);
+            }
+            else
+            {
+                updateAll<false>(s, K);
             }
         }
     );

@@ -9,6 +9,8 @@
 #include "solidBodyMotionFunction.H"
 #include "cellSet.H"
 #include "IOdictionary.H"
+#include "valuePointPatchField.H"
+#include "ListListOps.H"
 
 namespace
 {
@@ -56,7 +58,15 @@ Foam::autoPtr<Foam::sphWallMotion> Foam::sphWallMotion::New
             << " still with staticFvMesh); it cannot follow " << meshType
             << exit(FatalIOError);
     }
-    return autoPtr<sphWallMotion>::New(mesh, dict, wallPatches, emptyDir);
+    autoPtr<sphWallMotion> motion
+    (
+        autoPtr<sphWallMotion>::New(mesh, dict, wallPatches, emptyDir)
+    );
+    if (!motion->moves())
+    {
+        return nullptr;
+    }
+    return motion;
 }
 
 
@@ -83,6 +93,10 @@ Foam::sphWallMotion::sphWallMotion
     List<labelList> cells;
     read(mesh, dict, cells);
     assignPatches(mesh, wallPatches, cells);
+    if (functions_.empty())
+    {
+        readDisplacement(mesh, dict, wallPatches);
+    }
 }
 
 
@@ -177,12 +191,20 @@ void Foam::sphWallMotion::read
             cells[m] = mesh.cellZones()[zonei];
         }
     }
+    else if (solver.starts_with("displacement"))
+    {
+        // The patches' displacement drives the mesh's: read in
+        // assignPatches, which knows the walls
+        return;
+    }
     else
     {
         FatalIOErrorInFunction(dict)
             << "motionSolver " << solver << ": sphFoam moves its walls with"
             << " the rigid motions of solidBody and multiSolidBodyMotionSolver"
-            << " (OpenFOAM's solidBodyMotionFunctions); it cannot follow "
+            << " (OpenFOAM's solidBodyMotionFunctions), or as the conditions"
+            << " of pointDisplacement move the wall patches of a displacement"
+            << " solver (displacementLaplacian, ...); it cannot follow "
             << solver << exit(FatalIOError);
     }
 }
@@ -252,17 +274,65 @@ Foam::septernion Foam::sphWallMotion::transformation
     const scalar t
 ) const
 {
-    const_cast<Time&>(time_).setTime(t, 0);
+    time_.setTime(t, 0);
     return functions_[m].transformation();
 }
 
 
-void Foam::sphWallMotion::setReference(sphParticles& boundary) const
+void Foam::sphWallMotion::setReference(sphParticles& boundary)
 {
     boundary.r0 = boundary.r;
     boundary.wallPoint0 = boundary.wallPoint;
     boundary.uWall.setSize(boundary.size());
     boundary.uWall = Zero;
+
+    // Each particle of a displaced patch follows the nearest segment of
+    // the patch to its wall point
+    followers_.clear();
+    followerOf_.clear();
+    DynamicList<follower> found;
+    forAll(boundary.r, i)
+    {
+        const label k = displacedPatches_.find(boundary.patch[i]);
+        if (k < 0)
+        {
+            continue;
+        }
+        const point& w = boundary.wallPoint[i];
+        follower best{k, -1, 0};
+        scalar bestD2 = GREAT;
+        forAll(segmentStart_[k], seg)
+        {
+            const point& a = segmentStart_[k][seg];
+            const vector ab = segmentEnd_[k][seg] - a;
+            vector aw = w - a;
+            vector ab2 = ab;
+            if (emptyDir_ >= 0)
+            {
+                aw[emptyDir_] = 0;
+                ab2[emptyDir_] = 0;
+            }
+            const scalar l2 = magSqr(ab2);
+            const scalar s = l2 > 0 ? min(max((aw & ab2)/l2, 0.0), 1.0) : 0;
+            const scalar d2 = magSqr(aw - s*ab2);
+            if (d2 < bestD2)
+            {
+                bestD2 = d2;
+                best.segment = seg;
+                best.weight = s;
+            }
+        }
+        if (best.segment < 0)
+        {
+            FatalErrorInFunction
+                << "Boundary particle " << boundary.id[i] << " of displaced"
+                << " patch " << patchNames_[boundary.patch[i]] << " finds no"
+                << " face of it" << exit(FatalError);
+        }
+        followerOf_.insert(boundary.id[i], found.size());
+        found.append(best);
+    }
+    followers_.transfer(found);
 }
 
 
@@ -280,25 +350,42 @@ Foam::scalar Foam::sphWallMotion::place
         before[m] = transformation(m, t - deltaT);
         after[m] = transformation(m, t + deltaT);
     }
+    const vectorField d(followerDisplacement(t));
+    const vectorField dBefore(followerDisplacement(t - deltaT));
+    const vectorField dAfter(followerDisplacement(t + deltaT));
 
     sphParticles& B = boundary;
     const bool mdbc = B.wallPoint0.size() == B.size();
     const label nB = B.size();
     const label e = emptyDir_;
+    const bool displaced = !followers_.empty();
     scalar maxSpeed2 = 0;
     #pragma omp parallel for schedule(static) reduction(max:maxSpeed2)
     for (label i = 0; i < nB; ++i)
     {
         const label m = patchMotion(B.patch[i]);
-        if (m < 0)
+        const label f = displaced ? followerOf_.lookup(B.id[i], -1) : -1;
+        if (m < 0 && f < 0)
         {
             continue;
         }
         const point& r0 = B.r0[i];
-        vector u =
-            (after[m].transformPoint(r0) - before[m].transformPoint(r0))
-           /(2*deltaT);
-        point r = T[m].transformPoint(r0);
+        vector u;
+        point r;
+        point w = B.wallPoint0[i];
+        if (m >= 0)
+        {
+            u = (after[m].transformPoint(r0) - before[m].transformPoint(r0))
+               /(2*deltaT);
+            r = T[m].transformPoint(r0);
+            w = T[m].transformPoint(w);
+        }
+        else
+        {
+            u = (dAfter[f] - dBefore[f])/(2*deltaT);
+            r = r0 + d[f];
+            w += d[f];
+        }
         // A 2D case's particles stay in their plane
         if (e >= 0)
         {
@@ -312,7 +399,6 @@ Foam::scalar Foam::sphWallMotion::place
         B.u[i] = u;
         if (mdbc)
         {
-            point w = T[m].transformPoint(B.wallPoint0[i]);
             if (e >= 0) w[e] = B.wallPoint0[i][e];
             B.wallPoint[i] = w;
         }
@@ -336,12 +422,346 @@ Foam::List<Foam::septernion> Foam::sphWallMotion::inverseFrames
     {
         frames.append(inv(transformation(m, t)));
     }
+    // Water that follows a displaced wall (a piston drawn back) is where
+    // the domain would be shifted by its displacement
+    forAll(displacedPatches_, k)
+    {
+        vector largest(Zero);
+        for (const Pair<vector>& ends : segmentDisplacement(k, t))
+        {
+            for (const vector& v : {ends.first(), ends.second()})
+            {
+                if (magSqr(v) > magSqr(largest)) largest = v;
+            }
+        }
+        frames.append(septernion(largest));
+    }
     return List<septernion>(std::move(frames));
+}
+
+
+Foam::boundBox Foam::sphWallMotion::sweep
+(
+    const boundBox& box,
+    const scalar t0,
+    const scalar t1
+) const
+{
+    const label nSamples = 1000;
+    boundBox swept(box);
+    const pointField corners(box.points());
+    scalar largest = 0;
+    for (label k = 0; k <= nSamples; ++k)
+    {
+        const scalar t = t0 + (t1 - t0)*k/nSamples;
+        forAll(functions_, m)
+        {
+            const septernion T(transformation(m, t));
+            for (const point& c : corners)
+            {
+                swept.add(T.transformPoint(c));
+            }
+        }
+        forAll(displacedPatches_, p)
+        {
+            for (const Pair<vector>& ends : segmentDisplacement(p, t))
+            {
+                largest = max(largest, max(mag(ends.first()), mag(ends.second())));
+            }
+        }
+    }
+    swept.min() -= vector::uniform(largest);
+    swept.max() += vector::uniform(largest);
+    if (emptyDir_ >= 0)
+    {
+        swept.min()[emptyDir_] = box.min()[emptyDir_];
+        swept.max()[emptyDir_] = box.max()[emptyDir_];
+    }
+    return swept;
+}
+
+
+Foam::scalar Foam::sphWallMotion::largestMove
+(
+    const pointField& points,
+    const scalar t
+) const
+{
+    scalar largest = 0;
+    forAll(functions_, m)
+    {
+        const septernion T(transformation(m, t));
+        for (const point& r : points)
+        {
+            largest = max(largest, mag(T.transformPoint(r) - r));
+        }
+    }
+    forAll(displacedPatches_, k)
+    {
+        for (const Pair<vector>& ends : segmentDisplacement(k, t))
+        {
+            largest = max(largest, max(mag(ends.first()), mag(ends.second())));
+        }
+    }
+    return largest;
+}
+
+
+void Foam::sphWallMotion::readDisplacement
+(
+    const fvMesh& mesh,
+    const IOdictionary& dict,
+    const boolList& wallPatches
+)
+{
+    // OpenFOAM's wave conditions live in libwaveModels (interFoam links it)
+    time_.libs().open(fileName("libwaveModels.so"), false);
+
+    // The case's first time, where pointDisplacement is
+    const instantList times(Time::findTimes(mesh.time().path()));
+    word first("0");
+    for (const instant& t : times)
+    {
+        if (t.name() != mesh.time().constant())
+        {
+            first = t.name();
+            break;
+        }
+    }
+    time_.setTime(instant(first), 0);
+    restMesh_.reset
+    (
+        new fvMesh
+        (
+            IOobject
+            (
+                polyMesh::defaultRegion, time_.timeName(), time_,
+                IOobject::MUST_READ
+            )
+        )
+    );
+    restG_.reset
+    (
+        new uniformDimensionedVectorField
+        (
+            IOobject
+            (
+                "g", time_.constant(), *restMesh_, IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            )
+        )
+    );
+    IOobject io
+    (
+        "pointDisplacement", first, *restMesh_, IOobject::MUST_READ,
+        IOobject::NO_WRITE, false
+    );
+    if (!io.typeHeaderOk<pointVectorField>(true))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The displacement motion solver of this dictionary needs "
+            << io.objectPath() << ", which the case does not have"
+            << exit(FatalIOError);
+    }
+    displacement_.reset
+    (
+        new pointVectorField(io, pointMesh::New(*restMesh_))
+    );
+
+    // Which walls move: those whose condition sets their points' values,
+    // unless it holds them at zero; those whose points slide stand still
+    const wordList sliding({"zeroGradient", "slip", "fixedNormalSlip"});
+    DynamicList<label> moving;
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    forAll(patches, patchi)
+    {
+        const pointPatchVectorField& pf =
+            displacement_->boundaryField()[patchi];
+        const word& type = pf.type();
+        const bool sets = isA<valuePointPatchField<vector>>(pf);
+        if (!wallPatches[patchi])
+        {
+            if (type == "waveMaker")
+            {
+                FatalIOErrorInFunction(dict)
+                    << "waveMaker on patch " << patches[patchi].name()
+                    << " of " << io.objectPath() << ", which is not a wall:"
+                    << " the paddle must be a wall (type wall, or a wall"
+                    << " condition on U such as movingWallVelocity)"
+                    << exit(FatalIOError);
+            }
+            continue;
+        }
+        if (sliding.found(type))
+        {
+            continue;
+        }
+        if (!sets)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Wall patch " << patches[patchi].name() << " has the "
+                << type << " condition in " << io.objectPath() << ": sphFoam"
+                << " moves walls whose condition sets their points (waveMaker,"
+                << " uniformFixedValue, fixedValue, ...) and keeps still those"
+                << " that slide " << sliding << exit(FatalIOError);
+        }
+        if
+        (
+            type == "fixedValue"
+         && returnReduce
+            (
+                max(mag(static_cast<const vectorField&>
+                (
+                    refCast<const valuePointPatchField<vector>>(pf)
+                ))),
+                maxOp<scalar>()
+            ) == 0
+        )
+        {
+            continue;
+        }
+        if (emptyDir_ < 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Wall patch " << patches[patchi].name() << " moves by its"
+                << " condition " << type << " in " << io.objectPath()
+                << ": sphFoam follows patch displacements in 2D cases only"
+                << " so far" << exit(FatalIOError);
+        }
+        moving.append(patchi);
+        patchMotion_[patchi] = -1;
+    }
+    displacedPatches_.transfer(moving);
+    collectSegments();
+}
+
+
+void Foam::sphWallMotion::collectSegments()
+{
+    const label nP = displacedPatches_.size();
+    segmentPoints_.setSize(nP);
+    segmentStart_.setSize(nP);
+    segmentEnd_.setSize(nP);
+    forAll(displacedPatches_, k)
+    {
+        const polyPatch& pp =
+            restMesh_->boundaryMesh()[displacedPatches_[k]];
+        const pointField& local = pp.localPoints();
+        // In 2D the face's points on its lower side in the empty
+        // direction (a one-cell-thick mesh's face has two there)
+        DynamicList<labelPair> mine(pp.size());
+        for (const face& f : pp.localFaces())
+        {
+            scalar lo = GREAT;
+            for (const label pi : f) lo = min(lo, local[pi][emptyDir_]);
+            DynamicList<label> side(2);
+            for (const label pi : f)
+            {
+                if (local[pi][emptyDir_] < lo + SMALL) side.append(pi);
+            }
+            if (side.size() == 2)
+            {
+                mine.append(labelPair(side[0], side[1]));
+            }
+        }
+        segmentPoints_[k].transfer(mine);
+
+        // Every rank's segments, in rank order
+        List<pointField> starts(Pstream::nProcs()), ends(Pstream::nProcs());
+        pointField& s = starts[Pstream::myProcNo()];
+        pointField& e = ends[Pstream::myProcNo()];
+        s.setSize(segmentPoints_[k].size());
+        e.setSize(segmentPoints_[k].size());
+        forAll(segmentPoints_[k], seg)
+        {
+            s[seg] = local[segmentPoints_[k][seg].first()];
+            e[seg] = local[segmentPoints_[k][seg].second()];
+        }
+        Pstream::gatherList(starts);
+        Pstream::scatterList(starts);
+        Pstream::gatherList(ends);
+        Pstream::scatterList(ends);
+        segmentStart_[k] =
+            ListListOps::combine<pointField>(starts, accessOp<pointField>());
+        segmentEnd_[k] =
+            ListListOps::combine<pointField>(ends, accessOp<pointField>());
+    }
+}
+
+
+Foam::List<Foam::Pair<Foam::vector>> Foam::sphWallMotion::segmentDisplacement
+(
+    const label k,
+    const scalar t
+) const
+{
+    time_.setTime(t, 0);
+    pointPatchVectorField& pf =
+        displacement_->boundaryFieldRef()[displacedPatches_[k]];
+    pf.updateCoeffs();
+    const vectorField values
+    (
+        static_cast<const vectorField&>
+        (
+            refCast<const valuePointPatchField<vector>>(pf)
+        )
+    );
+    // Clears the condition's updated flag for the next time
+    pf.evaluate();
+
+    List<List<Pair<vector>>> all(Pstream::nProcs());
+    List<Pair<vector>>& mine = all[Pstream::myProcNo()];
+    mine.setSize(segmentPoints_[k].size());
+    forAll(mine, seg)
+    {
+        mine[seg] = Pair<vector>
+        (
+            values[segmentPoints_[k][seg].first()],
+            values[segmentPoints_[k][seg].second()]
+        );
+    }
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    return ListListOps::combine<List<Pair<vector>>>
+    (
+        all, accessOp<List<Pair<vector>>>()
+    );
+}
+
+
+Foam::vectorField Foam::sphWallMotion::followerDisplacement
+(
+    const scalar t
+) const
+{
+    vectorField d(followers_.size(), Zero);
+    if (followers_.empty())
+    {
+        return d;
+    }
+    List<List<Pair<vector>>> ends(displacedPatches_.size());
+    forAll(displacedPatches_, k)
+    {
+        ends[k] = segmentDisplacement(k, t);
+    }
+    forAll(followers_, f)
+    {
+        const follower& p = followers_[f];
+        const Pair<vector>& e = ends[p.patch][p.segment];
+        d[f] = (1 - p.weight)*e.first() + p.weight*e.second();
+    }
+    return d;
 }
 
 
 void Foam::sphWallMotion::report(Ostream& os) const
 {
+    for (const label patchi : displacedPatches_)
+    {
+        os  << "Wall patch " << patchNames_[patchi] << " moves as its "
+            << displacement_->boundaryField()[patchi].type()
+            << " condition in pointDisplacement moves its points" << nl;
+    }
     forAll(functions_, m)
     {
         os  << "Wall motion " << functions_[m].type() << " of the "

@@ -15,6 +15,17 @@ Description
     dictionaries by OpenFOAM's selector, so both solvers move the walls by
     one law.
 
+    With a displacement motion solver (displacementLaplacian, ... as the
+    waveMaker tutorials have) the wall patches move as their condition in
+    the first time's pointDisplacement moves their points (waveMaker,
+    uniformFixedValue, or any other condition that sets the points'
+    values): OpenFOAM's own condition, on the case's mesh at rest read a
+    second time, evaluated at each time the walls are placed. A boundary
+    particle takes the displacement of its wall point, interpolated
+    linearly between the two points of the nearest patch face (2D cases).
+    Walls whose points slide (zeroGradient, slip, fixedNormalSlip) or stay
+    (fixedValue uniform (0 0 0)) stand still.
+
     A wall patch moves with a motion when the cells of all its faces are
     in that motion's cells (the whole mesh: every wall patch). The
     boundary particles of a moving patch are placed rigidly at each time
@@ -43,6 +54,9 @@ SourceFiles
 #include "septernion.H"
 #include "PtrList.H"
 #include "boolList.H"
+#include "pointFields.H"
+#include "uniformDimensionedFields.H"
+#include "Map.H"
 
 namespace Foam
 {
@@ -54,8 +68,8 @@ class sphWallMotion
 {
     // Private Data
 
-        //- The time the motion functions read
-        Time time_;
+        //- The time the motion functions read (set for each query)
+        mutable Time time_;
 
         //- The motions and what each moves ("mesh", or its zone or set)
         PtrList<solidBodyMotionFunction> functions_;
@@ -71,6 +85,31 @@ class sphWallMotion
 
         //- The empty direction of a 2D case (-1 in 3D)
         label emptyDir_;
+
+    // Walls moved by a displacement (0/pointDisplacement)
+
+        //- The case's mesh at rest on time_, its gravity and the
+        //  displacement whose conditions move the patches
+        autoPtr<fvMesh> restMesh_;
+        autoPtr<uniformDimensionedVectorField> restG_;
+        mutable autoPtr<pointVectorField> displacement_;
+
+        //- The displaced wall patches
+        labelList displacedPatches_;
+
+        //- The faces of each displaced patch of every rank, as segments
+        //  (2D: the face's two points on one side), by their patch point
+        //  labels on their rank, and their ends at rest
+        List<List<labelPair>> segmentPoints_;
+        List<pointField> segmentStart_;
+        List<pointField> segmentEnd_;
+
+        //- Boundary particles of displaced patches, by id: the patch (its
+        //  index in displacedPatches_), the segment, and the weight of the
+        //  segment's end
+        struct follower { label patch; label segment; scalar weight; };
+        List<follower> followers_;
+        Map<label> followerOf_;
 
     // Private Member Functions
 
@@ -90,6 +129,29 @@ class sphWallMotion
             const boolList& wallPatches,
             const List<labelList>& cells
         );
+
+        //- Read pointDisplacement on the mesh at rest and pick the wall
+        //  patches it moves
+        void readDisplacement
+        (
+            const fvMesh& mesh,
+            const IOdictionary& dict,
+            const boolList& wallPatches
+        );
+
+        //- The segments of the displaced patches (every rank's)
+        void collectSegments();
+
+        //- The displacement of both ends of every segment of displaced
+        //  patch k at time t (every rank's, in rank order)
+        List<Pair<vector>> segmentDisplacement
+        (
+            const label k,
+            const scalar t
+        ) const;
+
+        //- The displacement at time t of each follower
+        vectorField followerDisplacement(const scalar t) const;
 
 
 public:
@@ -122,7 +184,14 @@ public:
 
     // Member Functions
 
+        //- Rigid motions (solidBodyMotionFunctions)
         label nMotions() const { return functions_.size(); }
+
+        //- Whether any wall moves
+        bool moves() const
+        {
+            return functions_.size() || displacedPatches_.size();
+        }
 
         //- Whether one motion moves the whole mesh
         bool wholeMesh() const { return wholeMesh_; }
@@ -138,16 +207,26 @@ public:
 
         //- Keep the seeded places of the boundary particles (r0,
         //  wallPoint0) and size their wall velocities
-        void setReference(sphParticles& boundary) const;
+        void setReference(sphParticles& boundary);
 
         //- Place the boundary particles of the moving walls at time t, with
         //  their wall velocity; returns the largest wall speed
         scalar place(sphParticles& boundary, const scalar t) const;
 
         //- The frames in which a point at time t is tested against the
-        //  seeded domain: the inverse of each motion, and the identity
+        //  seeded domain: the inverse of each motion, the shift back by
+        //  each displaced patch's largest displacement, and the identity
         //  unless the whole mesh moves
         List<septernion> inverseFrames(const scalar t) const;
+
+        //- Box grown to hold box wherever the walls take it from t0 to t1
+        //  (sampled), not in the empty direction
+        boundBox sweep(const boundBox& box, const scalar t0, const scalar t1)
+            const;
+
+        //- The largest distance the walls are moved from the seeded points
+        //  at time t
+        scalar largestMove(const pointField& points, const scalar t) const;
 
         //- Say what moves
         void report(Ostream& os) const;

@@ -65,7 +65,10 @@ public:
         b_.setZero();
     }
 
-    //- Add particle j: dr = r_j - x, VW = V_j W_xj, its value f
+    //- Add particle j: dr = r_j - x, VW = V_j W_xj, its value f. Always
+    //  inlined: it is the inner loop of every mdbc fit, and GCC's inliner
+    //  left it out of line (10 % slower steps) once the fit's callers grew
+    __attribute__((always_inline))
     inline void add(const vector& dr, const scalar VW, const scalar f)
     {
         const Eigen::Vector4d q(1, dr.x()*invH_, dr.y()*invH_, dr.z()*invH_);

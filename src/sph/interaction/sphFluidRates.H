@@ -11,6 +11,9 @@ Description
     on/off, kernel gradient correction
     on/off): a switched-off term is a policy whose inline member returns
     nothing, so the compiler removes it, and no option is tested per pair.
+    The boundary neighbours' block comes in two forms, for walls at rest
+    and for moving walls (their velocity in the momentum equation), chosen
+    once per particle.
 
     Gather form: each particle sums over its own neighbours and writes only
     its own rates, so the loop needs no atomics and gives the same bits for
@@ -96,6 +99,7 @@ template
     bool FluidPair,
     label Dims,
     bool Shift,
+    bool MovingWalls,
     class Viscosity,
     class Diffusion,
     label L
@@ -131,9 +135,9 @@ inline void addBlock
     const T* __restrict__ prP = P.pOverRho2.cdata();
     const T* __restrict__ cP = P.c.cdata();
     const T* __restrict__ mP = P.m.cdata();
-    const T* __restrict__ uwx = FluidPair ? nullptr : P.uwx.cdata();
-    const T* __restrict__ uwy = FluidPair ? nullptr : P.uwy.cdata();
-    const T* __restrict__ uwz = FluidPair ? nullptr : P.uwz.cdata();
+    const T* __restrict__ uwx = MovingWalls ? P.uwx.cdata() : nullptr;
+    const T* __restrict__ uwy = MovingWalls ? P.uwy.cdata() : nullptr;
+    const T* __restrict__ uwz = MovingWalls ? P.uwz.cdata() : nullptr;
     const T* __restrict__ tXX = sps ? P.tau[0].cdata() : nullptr;
     const T* __restrict__ tXY = sps ? P.tau[1].cdata() : nullptr;
     const T* __restrict__ tXZ = sps ? P.tau[2].cdata() : nullptr;
@@ -177,12 +181,14 @@ inline void addBlock
         const T fac = K.gradFactor(r);
 
         // v_ij (u); a boundary particle moves with its wall in the
-        // momentum equation and with its u in continuity (w). A still
-        // wall's zero velocity leaves u_i's bits as they are
+        // momentum equation (at rest unless MovingWalls) and with its u in
+        // continuity (w)
         const T wx = uix - ux[j], wy = uiy - uy[j];
         const T wz = threeD ? uiz - uz[j] : T(0);
-        T uijx = wx, uijy = wy, uijz = wz;
-        if constexpr (!FluidPair)
+        T uijx = FluidPair ? wx : uix;
+        T uijy = FluidPair ? wy : uiy;
+        T uijz = FluidPair ? wz : uiz;
+        if constexpr (!FluidPair && MovingWalls)
         {
             uijx = uix - uwx[j];
             uijy = uiy - uwy[j];
@@ -333,6 +339,7 @@ void fluidRates
     const sphPairArrays& PB = rates.boundaryArrays;
     Viscosity wallVisc(visc);
     wallVisc.scale(s.models.viscosity.wallFactor);
+    const bool movingWalls = PB.uwx.size() > 0;
 
     const scalar* __restrict__ invBp = diffusion ? s.invBp.cdata() : nullptr;
     const tensor* __restrict__ Linv = Corrected ? s.Linv.cdata() : nullptr;
@@ -418,23 +425,56 @@ void fluidRates
             s.fluidCells,
             [&](const label j0, const label jEnd)
             {
-                addBlock<Kernel, Pressure, Xsph, Corrected, true, Dims, Shift>
+                addBlock
+                <
+                    Kernel, Pressure, Xsph, Corrected, true, Dims, Shift,
+                    false
+                >
                 (
                     K, visc, diff, I, PF, j0, jEnd, supp2T, tiny2T, S
                 );
             }
         );
-        forBlocks
-        (
-            s.boundaryCells,
-            [&](const label j0, const label jEnd)
-            {
-                addBlock<Kernel, Pressure, Xsph, Corrected, false, Dims, Shift>
-                (
-                    K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T, S
-                );
-            }
-        );
+        // Moving walls: a second boundary pass with their velocity, so that
+        // still walls keep the loop (and its speed) they had
+        if (movingWalls)
+        {
+            forBlocks
+            (
+                s.boundaryCells,
+                [&](const label j0, const label jEnd)
+                {
+                    addBlock
+                    <
+                        Kernel, Pressure, Xsph, Corrected, false, Dims, Shift,
+                        true
+                    >
+                    (
+                        K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T,
+                        S
+                    );
+                }
+            );
+        }
+        else
+        {
+            forBlocks
+            (
+                s.boundaryCells,
+                [&](const label j0, const label jEnd)
+                {
+                    addBlock
+                    <
+                        Kernel, Pressure, Xsph, Corrected, false, Dims, Shift,
+                        false
+                    >
+                    (
+                        K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T,
+                        S
+                    );
+                }
+            );
+        }
 
         vector acc(Zero);
         vector xsph(Zero);

@@ -51,13 +51,15 @@ void Foam::sphPairArrays::set
 void Foam::sphPairArrays::setWallVelocity(const sphParticles& B)
 {
     const label n = B.size();
-    const label nPad = n + lanes;
-    const bool moving = B.uWall.size() == n;
-    if (!moving && uwx.size() == nPad)
+    if (B.uWall.size() != n)
     {
-        // Still walls: zero from the last call
+        // Still walls: the pair loop takes them at rest
+        uwx.clear();
+        uwy.clear();
+        uwz.clear();
         return;
     }
+    const label nPad = n + lanes;
     uwx.setSize(nPad);
     uwy.setSize(nPad);
     uwz.setSize(nPad);
@@ -65,7 +67,7 @@ void Foam::sphPairArrays::setWallVelocity(const sphParticles& B)
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < nPad; ++i)
     {
-        const vector u = moving && i < n ? B.uWall[i] : Zero;
+        const vector u = i < n ? B.uWall[i] : Zero;
         uwx[i] = u.x();
         uwy[i] = u.y();
         uwz[i] = u.z();

@@ -26,8 +26,8 @@ Description
     u is the particles' velocity. The pair loop uses a boundary particle's
     u only in the continuity equation (the wall's velocity for dynamic
     boundaries, the mirrored normal velocity for mdbc); in the momentum
-    equation it takes the wall's velocity uw (zero where the walls stand
-    still).
+    equation it takes the wall's velocity uw, or the wall at rest where the
+    walls stand still.
 
 SourceFiles
     sphPairArrays.C
@@ -68,8 +68,8 @@ public:
     pairList ux, uy, uz;
     pairList rho, rhoMinusRho0, p, pOverRho2, c, m;
 
-    //- Boundary particles: the wall's velocity by component; empty
-    //  unless setWallVelocity was called
+    //- Boundary particles of moving walls: the wall's velocity by
+    //  component; empty where the walls stand still
     pairList uwx, uwy, uwz;
 
     //- SPS stress tau/rho^2 by component (xx, xy, xz, yy, yz, zz); empty
@@ -79,7 +79,7 @@ public:
     //- Copy the state of particles, positions relative to origin
     void set(const sphParticles& P, const scalar rho0, const point& origin);
 
-    //- Copy the wall velocity of boundary particles (zero where their
+    //- Copy the wall velocity of boundary particles (none where the
     //  walls stand still: uWall empty)
     void setWallVelocity(const sphParticles& B);
 

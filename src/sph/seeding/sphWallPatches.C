@@ -46,6 +46,28 @@ Foam::dictionary firstVelocity(const Foam::polyMesh& mesh)
 }
 
 
+//- Whether constant/waveProperties gives the patch an absorbing model
+bool absorbs(const Foam::polyMesh& mesh, const Foam::word& patchName)
+{
+    using namespace Foam;
+    // The case's own constant folder (a processor folder holds its mesh)
+    const fileName path
+    (
+        mesh.time().globalPath()/mesh.time().constant()/"waveProperties"
+    );
+    if (!isFile(path))
+    {
+        return false;
+    }
+    IFstream is(path);
+    const dictionary waves(is);
+    const dictionary* d = waves.findDict(patchName);
+    return
+        d
+     && d->getOrDefault<word>("waveModel", word::null).ends_with("Absorption");
+}
+
+
 bool isZero(const Foam::dictionary& patchDict)
 {
     using namespace Foam;
@@ -90,7 +112,8 @@ Foam::boolList Foam::sphWallPatches::select(const polyMesh& mesh)
         }
         const word type(d->getOrDefault<word>("type", word::null));
         wall[patchi] =
-            wallConditions.found(type) || (type == "fixedValue" && isZero(*d));
+            wallConditions.found(type) || (type == "fixedValue" && isZero(*d))
+         || (type == "waveVelocity" && absorbs(mesh, pp.name()));
     }
     return wall;
 }

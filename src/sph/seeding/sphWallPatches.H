@@ -13,7 +13,9 @@ Description
     patch with movingWallVelocity on U). The velocity is read from the
     first time folder of the case; a patch counts as a wall when its U
     condition is one of wallConditions, or fixedValue with the value
-    uniform (0 0 0).
+    uniform (0 0 0), or waveVelocity where constant/waveProperties gives
+    the patch an absorbing wave model (a wall that takes up the waves for
+    interFoam: a wall to sphFoam).
 
 SourceFiles
     sphWallPatches.C

@@ -285,42 +285,13 @@ void Foam::sphSolver::setUpWallMotion
     // as the uninterrupted run
     const scalar t0 = min(firstTimeOfCase(), runTime_.value());
     const scalar t1 = max(runTime_.endTime().value(), t0);
-    const label nSamples = 1000;
-    boundBox swept(gridBox);
-    const pointField corners(gridBox.points());
-    for (label k = 0; k <= nSamples; ++k)
-    {
-        const scalar t = t0 + (t1 - t0)*k/nSamples;
-        for (label m = 0; m < wallMotion_->nMotions(); ++m)
-        {
-            const septernion T(wallMotion_->transformation(m, t));
-            for (const point& c : corners)
-            {
-                swept.add(T.transformPoint(c));
-            }
-        }
-    }
-    const label e = seeding_->emptyDir;
-    if (e >= 0)
-    {
-        swept.min()[e] = gridBox.min()[e];
-        swept.max()[e] = gridBox.max()[e];
-    }
-    gridBox = swept;
+    gridBox = wallMotion_->sweep(gridBox, t0, t1);
 
     // A motion that displaces the walls at the first time of the case
     // would start them inside the water seeded around them at rest
     if (runTime_.value() <= firstTimeOfCase() + SMALL)
     {
-        scalar maxMove = 0;
-        for (const point& r : boundary.r)
-        {
-            for (label m = 0; m < wallMotion_->nMotions(); ++m)
-            {
-                const septernion T(wallMotion_->transformation(m, t0));
-                maxMove = max(maxMove, mag(T.transformPoint(r) - r));
-            }
-        }
+        const scalar maxMove = wallMotion_->largestMove(boundary.r, t0);
         if (maxMove > 0.1*params_.dx)
         {
             FatalErrorInFunction

@@ -31,6 +31,7 @@ SourceFiles
 #include "meshSearch.H"
 #include "sphParameters.H"
 #include "sphSystem.H"
+#include "sphWallMotion.H"
 #include "sphSeeding.H"
 #include "clockTime.H"
 #include "sphSystemObject.H"

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphSystem.H"
+#include "sphWallMotion.H"
 #include "sphSystemObject.H"
 #include "sphInteraction.H"
 #include "sphDensityFilters.H"
@@ -50,7 +51,7 @@ Foam::sphSystem::sphSystem
     sphParticles&& boundaryParticles,
     autoPtr<sphKernel>&& selectedKernel,
     sphDecomposition* decomp,
-    const sphWallMotion* motion,
+    sphWallMotion* motion,
     const scalar startTime,
     const point* gridAnchor
 )

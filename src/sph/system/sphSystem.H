@@ -33,10 +33,11 @@ SourceFiles
 #include "sphRates.H"
 #include "tensorField.H"
 #include "sphDecomposition.H"
-#include "sphWallMotion.H"
 
 namespace Foam
 {
+
+class sphWallMotion;
 
 class sphSystem
 {
@@ -84,7 +85,7 @@ public:
 
         //- The walls' motion (null where they stand still), the time the
         //  walls are placed at and their largest speed there
-        const sphWallMotion* wallMotion;
+        sphWallMotion* wallMotion;
         scalar wallTime;
         scalar wallSpeed;
 
@@ -109,7 +110,7 @@ public:
             sphParticles&& boundaryParticles,
             autoPtr<sphKernel>&& selectedKernel = nullptr,
             sphDecomposition* decomposition = nullptr,
-            const sphWallMotion* wallMotion = nullptr,
+            sphWallMotion* wallMotion = nullptr,
             const scalar startTime = 0,
             const point* gridAnchor = nullptr
         );
