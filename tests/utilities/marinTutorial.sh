@@ -87,8 +87,8 @@ if (cd "$case" && sphRender -case sph -vof sph/constant -out comparison 0.25 \
 then
     fail "sphRender -vof DIR refuses a DIR that is not a case" "it ran"
 else
-    check "sphRender -vof DIR refuses a DIR that is not a case, naming it" \
-        grep -q "sph/constant is not an OpenFOAM case" "$case/log.sphRenderBad"
+    checkLog "sphRender -vof DIR refuses a DIR that is not a case, naming it" \
+        "sph/constant is not an OpenFOAM case" "$case/log.sphRenderBad"
 fi
 # The SPH sub-case is a case, but its time 0.25 holds only the particles
 if (cd "$case" && sphRender -case sph -vof sph -out comparison 0.25 \
@@ -96,8 +96,8 @@ if (cd "$case" && sphRender -case sph -vof sph -out comparison 0.25 \
 then
     fail "sphRender -vof DIR refuses a DIR without alpha.water" "it ran"
 else
-    check "sphRender -vof DIR refuses a DIR without alpha.water, naming it" \
-        grep -q "sph has no alpha.water at time 0.25" \
+    checkLog "sphRender -vof DIR refuses a DIR without alpha.water, naming it" \
+        "sph has no alpha.water at time 0.25" \
         "$case/log.sphRenderNoAlpha"
 fi
 

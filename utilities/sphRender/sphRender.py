@@ -76,11 +76,12 @@ def foamFile(case):
     return foam
 
 
-def vofSurface(case, view, times):
-    """The alpha.water = 0.5 iso-surface of the interFoam run in case,
-    shown in view; returns its representation and the function that holds
-    it at the VOF time nearest a picture's time (exits, naming the case,
-    where none is near or that time holds no alpha.water)."""
+def vofReader(case, times):
+    """The interFoam run in case, held at its first picture's time; returns
+    it and the function that holds it at the VOF time nearest a picture's
+    time (exits, naming the case, where none is near or that time holds no
+    alpha.water). Read before any view is made, so that a wrong case is
+    told without a display."""
     reader = OpenFOAMReader(FileName=foamFile(case))
     reader.MeshRegions = ["internalMesh"]
     reader.CellArrays = ["alpha.water"]
@@ -109,6 +110,12 @@ def vofSurface(case, view, times):
                      % (case, held.ForcedTime))
 
     holdAt(times[0])
+    return held, holdAt
+
+
+def vofSurface(held, view):
+    """The alpha.water = 0.5 iso-surface of the held interFoam run, shown
+    in view; returns its representation."""
     surface = Contour(Input=held, ContourBy=["POINTS", "alpha.water"],
                       Isosurfaces=[0.5])
     shown = Show(surface, view)
@@ -117,7 +124,7 @@ def vofSurface(case, view, times):
     # Lit from the camera, a surface seen at a grazing angle would be
     # nearly black: half of its colour regardless of the light
     shown.Ambient = 0.5
-    return shown, holdAt
+    return shown
 
 
 def main(argv):
@@ -136,6 +143,8 @@ def main(argv):
     reader.CellArrays = []
     if not reader.TimestepValues:
         sys.exit("sphRender: no times with sphCloud in %s" % case)
+    if a.vof:
+        vofHeld, vofHoldAt = vofReader(os.path.abspath(a.vof), a.times)
 
     view = CreateRenderView()
     view.ViewSize = [1200, 600]
@@ -172,8 +181,7 @@ def main(argv):
     fluid.SetScalarBarVisibility(view, True)
     vof = None
     if a.vof:
-        vof, vofHoldAt = vofSurface(
-            os.path.abspath(a.vof), view, a.times)
+        vof = vofSurface(vofHeld, view)
         if threeD:
             vof.Opacity = vofOpacity
         else:
