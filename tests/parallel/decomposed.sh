@@ -8,7 +8,8 @@
 # 3 ranks, the simple, hierarchical and scotch methods, with 1 and 2
 # OpenMP threads per rank, and with each option set beside the defaults;
 # so are the function objects' files and the VTK and HDF5 files; through
-# reconstructPar too. Restarts: a parallel run from its processor folders
+# reconstructPar too, where OpenFOAM's own positions (from each particle's
+# cell and barycentric coordinates) are the serial run's. Restarts: a parallel run from its processor folders
 # (with the defaults and with each option set),
 # a serial time decomposed and continued in parallel, a parallel time
 # reconstructed and continued in serial, each equal to the uninterrupted
@@ -20,7 +21,7 @@
 # clear error: a decomposition that does not match -np (OpenFOAM's), a
 # processor folder without its cloud, a cloud outside its mesh.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 37
+plan 38
 
 endTime=0.1
 halfTime=0.05
@@ -122,6 +123,11 @@ EOF2
 reconstructPar -case "$testRunDir/hierarchical3" -latestTime \
     > "$testRunDir/hierarchical3/log.reconstructPar" 2>&1
 same "reconstructPar: the cloud equals the serial run's" \
+    "$serial" "$testRunDir/hierarchical3" $endTime
+# Each particle written by the rank whose part of the mesh holds it: the
+# places OpenFOAM computes from the cells and barycentric coordinates
+runChecker "reconstructPar: positions" "$testLib/checkMeshPositions.py" \
+    "reconstructPar: OpenFOAM's positions are the serial run's" \
     "$serial" "$testRunDir/hierarchical3" $endTime
 
 # VTK: a piece per rank and a .pvtp joining them, holding the serial

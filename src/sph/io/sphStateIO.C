@@ -101,6 +101,20 @@ Foam::List<Type> readField(const Foam::IOobject& io, const Foam::label n)
 }
 
 
+Foam::label Foam::sphStateIO::findCell
+(
+    const meshSearch& search,
+    const point& p,
+    const label seed
+)
+{
+    const label celli = search.findCell(p, seed);
+    // The walk from the seed's cell can stop short of a point inside (seen
+    // along an inclined wall's skewed cells): the octree then
+    return celli < 0 && seed >= 0 ? search.findCell(p) : celli;
+}
+
+
 Foam::label Foam::sphStateIO::writeCloud
 (
     const fvMesh& mesh,
@@ -121,14 +135,7 @@ Foam::label Foam::sphStateIO::writeCloud
     forAll(fluid.r, i)
     {
         point p = toMesh ? toMesh->transformPoint(fluid.r[i]) : fluid.r[i];
-        label celli = search.findCell(p, seed);
-        if (celli < 0 && seed >= 0)
-        {
-            // The walk from the seed's cell can stop short of a point inside
-            // (seen along an inclined wall's skewed cells): search the
-            // octree instead
-            celli = search.findCell(p);
-        }
+        label celli = findCell(search, p, seed);
         if (celli < 0)
         {
             // Just outside a wall: into the nearest cell, for the cloud only

@@ -36,6 +36,11 @@ namespace Foam
 {
 namespace sphStateIO
 {
+    //- The cell of the mesh (this rank's part) holding p, or -1: a walk
+    //  from the seed cell if given (the particles come sorted by place),
+    //  else or if the walk stops short, the octree
+    label findCell(const meshSearch& search, const point& p, label seed);
+
     //- Write the fluid cloud at the current time; returns the number of
     //  particles whose cloud position had to be moved into the mesh.
     //  toMesh (if given) takes a position into the frame of the mesh as

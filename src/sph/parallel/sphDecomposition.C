@@ -6,6 +6,7 @@
 
 #include "sphDecomposition.H"
 #include "sphSeeding.H"
+#include "sphStateIO.H"
 #include "PstreamBuffers.H"
 #include "UIPstream.H"
 #include "UOPstream.H"
@@ -480,4 +481,112 @@ Foam::sphParticles Foam::sphDecomposition::owned
         result.cell[k] = particles.cell[mine[k]];
     }
     return result;
+}
+
+
+void Foam::sphDecomposition::handToMeshParts
+(
+    sphParticles& fluid,
+    const meshSearch& search,
+    const septernion* toMesh,
+    const taitEquationOfState& eos
+)
+{
+    const label me = Pstream::myProcNo();
+    const label nRanks = Pstream::nProcs();
+    auto place = [&](const label i)
+    {
+        return toMesh ? toMesh->transformPoint(fluid.r[i]) : fluid.r[i];
+    };
+
+    // The particles outside this rank's part (few: those near where the
+    // mesh's decomposition and the particles' differ)
+    DynamicList<label> away;
+    label seed = -1;
+    forAll(fluid.r, i)
+    {
+        const label celli = sphStateIO::findCell(search, place(i), seed);
+        if (celli < 0)
+        {
+            away.append(i);
+        }
+        else
+        {
+            seed = celli;
+        }
+    }
+
+    // Every rank sees every such place and says which it holds
+    List<pointField> places(nRanks);
+    places[me].setSize(away.size());
+    forAll(away, k)
+    {
+        places[me][k] = place(away[k]);
+    }
+    Pstream::gatherList(places);
+    Pstream::scatterList(places);
+    labelList offset(nRanks + 1, Zero);
+    forAll(places, rank)
+    {
+        offset[rank + 1] = offset[rank] + places[rank].size();
+    }
+    List<boolList> holds(nRanks);
+    holds[me].setSize(offset[nRanks], false);
+    forAll(places, rank)
+    {
+        if (rank == me)
+        {
+            continue;
+        }
+        forAll(places[rank], k)
+        {
+            holds[me][offset[rank] + k] = search.findCell(places[rank][k]) >= 0;
+        }
+    }
+    Pstream::gatherList(holds);
+    Pstream::scatterList(holds);
+
+    // Each to the lowest rank that holds it
+    List<DynamicList<label>> leaving(nRanks);
+    DynamicList<label> stay(fluid.size());
+    label next = 0;
+    forAll(away, k)
+    {
+        for (label rank = 0; rank < nRanks; ++rank)
+        {
+            if (holds[rank][offset[me] + k])
+            {
+                leaving[rank].append(away[k]);
+                // Those before it stay (away is in order)
+                for (; next < away[k]; ++next)
+                {
+                    stay.append(next);
+                }
+                ++next;
+                break;
+            }
+        }
+    }
+    for (; next < fluid.size(); ++next)
+    {
+        stay.append(next);
+    }
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    send(transferred(leaving), fluid, buffers);
+    labelList recvSizes;
+    buffers.finishedSends(recvSizes);
+    if (stay.size() < fluid.size())
+    {
+        // reorder leaves the pressure to be recomputed: carried
+        const scalarField p(UIndirectList<scalar>(fluid.p, stay));
+        fluid.reorder(stay);
+        SubList<scalar>(fluid.p, stay.size()) = p;
+    }
+    const label nKept = fluid.size();
+    receive(buffers, recvSizes, fluid, false);
+    for (label i = nKept; i < fluid.size(); ++i)
+    {
+        fluid.p[i] = eos.p(fluid.rho[i]);
+    }
 }

@@ -44,6 +44,9 @@ SourceFiles
 
 #include "cellLinkedList.H"
 #include "sphParticles.H"
+#include "meshSearch.H"
+#include "septernion.H"
+#include "taitEquationOfState.H"
 
 namespace Foam
 {
@@ -145,6 +148,21 @@ public:
 
         //- This rank's particles only (copies)
         static sphParticles owned(const sphParticles& particles);
+
+        //- Before the cloud is written: hand each of this rank's particles
+        //  (no halos) whose place, taken by toMesh if given, is outside
+        //  this rank's part of the mesh to the lowest rank whose part
+        //  holds it, so that its cell and barycentric coordinates are a
+        //  cell of the part that writes it (reconstructPar and OpenFOAM's
+        //  readers place it right). Arrivals go after the particles kept,
+        //  their pressure from eos; a place no part holds stays here
+        static void handToMeshParts
+        (
+            sphParticles& fluid,
+            const meshSearch& search,
+            const septernion* toMesh,
+            const taitEquationOfState& eos
+        );
 };
 
 

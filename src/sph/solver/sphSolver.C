@@ -488,17 +488,7 @@ void Foam::sphSolver::seed
 
     warnCoarseWaterCells(alpha);
 
-    seeding_.reset
-    (
-        new sphSeeding
-        (
-            mesh_, search_, params_.dict(), params_.dx, nLayers_, &alpha
-        )
-    );
-    wallMotion_ = sphWallMotion::New
-    (
-        mesh_, seeding_->wallPatches, seeding_->emptyDir
-    );
+    makeSeeding(&alpha);
     sphWallPacking::pack(seeding_(), kernel, params_.dx);
     const sphSeeding& S = seeding_();
     const scalar dx = params_.dx;
@@ -627,6 +617,22 @@ void Foam::sphSolver::setInitialVelocity(sphParticles& fluid) const
 }
 
 
+void Foam::sphSolver::makeSeeding(const volScalarField* alpha)
+{
+    seeding_.reset
+    (
+        new sphSeeding
+        (
+            mesh_, search_, params_.dict(), params_.dx, nLayers_, alpha
+        )
+    );
+    wallMotion_ = sphWallMotion::New
+    (
+        mesh_, seeding_->wallPatches, seeding_->emptyDir
+    );
+}
+
+
 void Foam::sphSolver::restart
 (
     sphParticles& fluid,
@@ -636,17 +642,7 @@ void Foam::sphSolver::restart
 {
     const dictionary state(sphStateIO::readState(mesh_));
 
-    seeding_.reset
-    (
-        new sphSeeding
-        (
-            mesh_, search_, params_.dict(), params_.dx, nLayers_, nullptr
-        )
-    );
-    wallMotion_ = sphWallMotion::New
-    (
-        mesh_, seeding_->wallPatches, seeding_->emptyDir
-    );
+    makeSeeding(nullptr);
 
     // This rank's part of the cloud: the first exchange hands each
     // particle to the rank that owns it now
@@ -740,7 +736,7 @@ void Foam::sphSolver::checkCloud
     {
         for (const septernion& T : frames)
         {
-            if (bounds.contains(wallMotion_ ? T.transformPoint(p) : p))
+            if (bounds.contains(T.transformPoint(p)))
             {
                 return true;
             }
@@ -934,15 +930,6 @@ void Foam::sphSolver::write()
 {
     const sphSystem& s = system_();
 
-    // This rank's particles (a parallel run holds halos too)
-    sphParticles ownedFluid;
-    const sphParticles* fluid = &s.fluid;
-    if (Pstream::parRun())
-    {
-        ownedFluid = sphDecomposition::owned(s.fluid);
-        fluid = &ownedFluid;
-    }
-
     // A mesh that moves as a whole: the cloud's cells are the tank's at
     // rest
     const List<septernion> toMesh
@@ -952,6 +939,20 @@ void Foam::sphSolver::write()
       : List<septernion>()
     );
     const clockTime timer;
+
+    // This rank's particles (a parallel run holds halos too), each written
+    // by the rank whose part of the mesh holds it
+    sphParticles ownedFluid;
+    const sphParticles* fluid = &s.fluid;
+    if (Pstream::parRun())
+    {
+        ownedFluid = sphDecomposition::owned(s.fluid);
+        sphDecomposition::handToMeshParts
+        (
+            ownedFluid, search_, toMesh.size() ? &toMesh[0] : nullptr, s.eos
+        );
+        fluid = &ownedFluid;
+    }
     const label nMoved = returnReduce
     (
         sphStateIO::writeCloud

@@ -91,6 +91,10 @@ class sphSolver
         //  killed run left incomplete to the latest complete one
         void passOverIncompleteTime();
 
+        //- The seeding of the case (the water from alpha if given, else
+        //  the walls only) and the walls' motion
+        void makeSeeding(const volScalarField* alpha);
+
         void seed
         (
             sphParticles& fluid,
