@@ -88,7 +88,8 @@ Foam::sphWallMotion::sphWallMotion
         false
     ),
     wholeMesh_(false),
-    emptyDir_(emptyDir)
+    emptyDir_(emptyDir),
+    endsTime_(-GREAT)
 {
     List<labelList> cells;
     read(mesh, dict, cells);
@@ -350,9 +351,10 @@ Foam::scalar Foam::sphWallMotion::place
         before[m] = transformation(m, t - deltaT);
         after[m] = transformation(m, t + deltaT);
     }
-    const vectorField d(followerDisplacement(t));
+    // At t last: the frames of the cloud and the domain then ask for t
     const vectorField dBefore(followerDisplacement(t - deltaT));
     const vectorField dAfter(followerDisplacement(t + deltaT));
+    const vectorField d(followerDisplacement(t));
 
     sphParticles& B = boundary;
     const bool mdbc = B.wallPoint0.size() == B.size();
@@ -424,10 +426,10 @@ Foam::List<Foam::septernion> Foam::sphWallMotion::inverseFrames
     }
     // Water that follows a displaced wall (a piston drawn back) is where
     // the domain would be shifted by its displacement
-    forAll(displacedPatches_, k)
+    for (const List<Pair<vector>>& patchEnds : segmentEnds(t))
     {
         vector largest(Zero);
-        for (const Pair<vector>& ends : segmentDisplacement(k, t))
+        for (const Pair<vector>& ends : patchEnds)
         {
             for (const vector& v : {ends.first(), ends.second()})
             {
@@ -462,9 +464,9 @@ Foam::boundBox Foam::sphWallMotion::sweep
                 swept.add(T.transformPoint(c));
             }
         }
-        forAll(displacedPatches_, p)
+        for (const List<Pair<vector>>& patchEnds : segmentEnds(t))
         {
-            for (const Pair<vector>& ends : segmentDisplacement(p, t))
+            for (const Pair<vector>& ends : patchEnds)
             {
                 largest = max(largest, max(mag(ends.first()), mag(ends.second())));
             }
@@ -496,9 +498,9 @@ Foam::scalar Foam::sphWallMotion::largestMove
             largest = max(largest, mag(T.transformPoint(r) - r));
         }
     }
-    forAll(displacedPatches_, k)
+    for (const List<Pair<vector>>& patchEnds : segmentEnds(t))
     {
-        for (const Pair<vector>& ends : segmentDisplacement(k, t))
+        for (const Pair<vector>& ends : patchEnds)
         {
             largest = max(largest, max(mag(ends.first()), mag(ends.second())));
         }
@@ -689,43 +691,50 @@ void Foam::sphWallMotion::collectSegments()
 }
 
 
-Foam::List<Foam::Pair<Foam::vector>> Foam::sphWallMotion::segmentDisplacement
-(
-    const label k,
-    const scalar t
-) const
+const Foam::List<Foam::List<Foam::Pair<Foam::vector>>>&
+Foam::sphWallMotion::segmentEnds(const scalar t) const
 {
-    time_.setTime(t, 0);
-    pointPatchVectorField& pf =
-        displacement_->boundaryFieldRef()[displacedPatches_[k]];
-    pf.updateCoeffs();
-    const vectorField values
-    (
-        static_cast<const vectorField&>
-        (
-            refCast<const valuePointPatchField<vector>>(pf)
-        )
-    );
-    // Clears the condition's updated flag for the next time
-    pf.evaluate();
-
-    List<List<Pair<vector>>> all(Pstream::nProcs());
-    List<Pair<vector>>& mine = all[Pstream::myProcNo()];
-    mine.setSize(segmentPoints_[k].size());
-    forAll(mine, seg)
+    if (t == endsTime_ && ends_.size() == displacedPatches_.size())
     {
-        mine[seg] = Pair<vector>
+        return ends_;
+    }
+    time_.setTime(t, 0);
+    ends_.setSize(displacedPatches_.size());
+    forAll(displacedPatches_, k)
+    {
+        pointPatchVectorField& pf =
+            displacement_->boundaryFieldRef()[displacedPatches_[k]];
+        pf.updateCoeffs();
+        const vectorField values
         (
-            values[segmentPoints_[k][seg].first()],
-            values[segmentPoints_[k][seg].second()]
+            static_cast<const vectorField&>
+            (
+                refCast<const valuePointPatchField<vector>>(pf)
+            )
+        );
+        // Clears the condition's updated flag for the next time
+        pf.evaluate();
+
+        List<List<Pair<vector>>> all(Pstream::nProcs());
+        List<Pair<vector>>& mine = all[Pstream::myProcNo()];
+        mine.setSize(segmentPoints_[k].size());
+        forAll(mine, seg)
+        {
+            mine[seg] = Pair<vector>
+            (
+                values[segmentPoints_[k][seg].first()],
+                values[segmentPoints_[k][seg].second()]
+            );
+        }
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        ends_[k] = ListListOps::combine<List<Pair<vector>>>
+        (
+            all, accessOp<List<Pair<vector>>>()
         );
     }
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-    return ListListOps::combine<List<Pair<vector>>>
-    (
-        all, accessOp<List<Pair<vector>>>()
-    );
+    endsTime_ = t;
+    return ends_;
 }
 
 
@@ -739,11 +748,7 @@ Foam::vectorField Foam::sphWallMotion::followerDisplacement
     {
         return d;
     }
-    List<List<Pair<vector>>> ends(displacedPatches_.size());
-    forAll(displacedPatches_, k)
-    {
-        ends[k] = segmentDisplacement(k, t);
-    }
+    const List<List<Pair<vector>>>& ends = segmentEnds(t);
     forAll(followers_, f)
     {
         const follower& p = followers_[f];

@@ -111,6 +111,10 @@ class sphWallMotion
         List<follower> followers_;
         Map<label> followerOf_;
 
+        //- segmentEnds at the last time asked
+        mutable scalar endsTime_;
+        mutable List<List<Pair<vector>>> ends_;
+
     // Private Member Functions
 
         //- Read the motion functions of dynamicMeshDict; the cells each
@@ -142,13 +146,10 @@ class sphWallMotion
         //- The segments of the displaced patches (every rank's)
         void collectSegments();
 
-        //- The displacement of both ends of every segment of displaced
-        //  patch k at time t (every rank's, in rank order)
-        List<Pair<vector>> segmentDisplacement
-        (
-            const label k,
-            const scalar t
-        ) const;
+        //- The displacement of both ends of every segment of each
+        //  displaced patch at time t (every rank's, in rank order); the
+        //  last time's kept, as a step asks for it more than once
+        const List<List<Pair<vector>>>& segmentEnds(const scalar t) const;
 
         //- The displacement at time t of each follower
         vectorField followerDisplacement(const scalar t) const;

@@ -435,9 +435,9 @@ void fluidRates
                 );
             }
         );
-        // Moving walls: a second boundary pass with their velocity, so that
-        // still walls keep the loop (and its speed) they had
-        if (movingWalls)
+        // Moving walls: a boundary pass of its own with their velocity, so
+        // that still walls keep the loop (and its speed) they had
+        const auto addWalls = [&](auto moving)
         {
             forBlocks
             (
@@ -447,7 +447,7 @@ void fluidRates
                     addBlock
                     <
                         Kernel, Pressure, Xsph, Corrected, false, Dims, Shift,
-                        true
+                        decltype(moving)::value
                     >
                     (
                         K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T,
@@ -455,25 +455,14 @@ void fluidRates
                     );
                 }
             );
+        };
+        if (movingWalls)
+        {
+            addWalls(std::true_type());
         }
         else
         {
-            forBlocks
-            (
-                s.boundaryCells,
-                [&](const label j0, const label jEnd)
-                {
-                    addBlock
-                    <
-                        Kernel, Pressure, Xsph, Corrected, false, Dims, Shift,
-                        false
-                    >
-                    (
-                        K, wallVisc, diff, I, PB, j0, jEnd, supp2T, tiny2T,
-                        S
-                    );
-                }
-            );
+            addWalls(std::false_type());
         }
 
         vector acc(Zero);
