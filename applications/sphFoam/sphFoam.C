@@ -24,6 +24,8 @@ Description
 #include "sphSolver.H"
 #include "sphTime.H"
 #include "processorFolders.H"
+#include "sphSystemObject.H"
+#include "sphMeshFields.H"
 
 int main(int argc, char *argv[])
 {
@@ -49,6 +51,17 @@ int main(int argc, char *argv[])
     const label maxSteps = args.getOrDefault<label>("maxSteps", -1);
 
     sphSolver solver(runTime, mesh);
+
+    // interFoam's fields from the particles, for OpenFOAM's own function
+    // objects of the case
+    const sphSystem& particles =
+        mesh.lookupObject<sphSystemObject>(sphSystemObject::typeName).system();
+    autoPtr<sphMeshFields> meshFields;
+    if (particles.params.meshFields)
+    {
+        meshFields.reset(new sphMeshFields(mesh, particles));
+        runTime.beforeFunctionObjects([&meshFields]() { meshFields->update(); });
+    }
 
     solver.run(maxSteps);
 

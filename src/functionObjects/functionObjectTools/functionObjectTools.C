@@ -6,6 +6,7 @@
 
 #include "functionObjectTools.H"
 #include "OSspecific.H"
+#include "sphSystemObject.H"
 
 void Foam::functionObjectTools::sumOverRanks(scalarField& values)
 {
@@ -48,7 +49,12 @@ const Foam::volScalarField* Foam::functionObjectTools::findAlpha
     bool& warned
 )
 {
-    const volScalarField* alpha = mesh.findObject<volScalarField>(alphaName);
+    // In an SPH run the field is the particles' (sphMeshFields): the VOF
+    // twin measures interFoam's only, its SPH twin the particles
+    const volScalarField* alpha =
+        mesh.foundObject<sphSystemObject>(sphSystemObject::typeName)
+      ? nullptr
+      : mesh.findObject<volScalarField>(alphaName);
     if (!alpha && !warned)
     {
         Info<< fo.type() << ' ' << fo.name() << ": no field " << alphaName

@@ -107,7 +107,32 @@ bool Foam::sphSampling::evaluates(const sphSystem& s, const point& x)
 }
 
 
+Foam::scalarField Foam::sphSampling::pack(const UList<sample>& values)
+{
+    scalarField packed(sampleWidth*values.size());
+    forAll(values, i)
+    {
+        const sample& v = values[i];
+        const scalar items[sampleWidth] =
+            {v.waterFraction, v.p, v.U.x(), v.U.y(), v.U.z(), v.rho};
+        for (label k = 0; k < sampleWidth; ++k)
+        {
+            packed[sampleWidth*i + k] = items[k];
+        }
+    }
+    return packed;
+}
 
+
+Foam::sphSampling::sample Foam::sphSampling::unpack
+(
+    const scalarField& packed,
+    const label i
+)
+{
+    const scalar* v = &packed[sampleWidth*i];
+    return sample{v[0], v[1], vector(v[2], v[3], v[4]), v[5]};
+}
 
 
 void Foam::sphSampling::share(List<sample>& values)
@@ -116,23 +141,11 @@ void Foam::sphSampling::share(List<sample>& values)
     {
         return;
     }
-    constexpr label width = 6;
-    scalarField packed(width*values.size());
-    forAll(values, i)
-    {
-        const sample& v = values[i];
-        const scalar items[width] =
-            {v.waterFraction, v.p, v.U.x(), v.U.y(), v.U.z(), v.rho};
-        for (label k = 0; k < width; ++k)
-        {
-            packed[width*i + k] = items[k];
-        }
-    }
+    scalarField packed(pack(values));
     functionObjectTools::sumOverRanks(packed);
     forAll(values, i)
     {
-        const scalar* v = &packed[width*i];
-        values[i] = sample{v[0], v[1], vector(v[2], v[3], v[4]), v[5]};
+        values[i] = unpack(packed, i);
     }
 }
 

@@ -69,6 +69,11 @@ namespace sphSampling
     //  neighbour of x (always in serial)
     bool evaluates(const sphSystem& s, const point& x);
 
+    //- Samples as scalars (sampleWidth each), to send, and back
+    constexpr label sampleWidth = 6;
+    scalarField pack(const UList<sample>& values);
+    sample unpack(const scalarField& packed, const label i);
+
     //- In parallel: every rank's values, each set on the one rank that
     //  evaluated it and zero elsewhere, summed into every rank's list
     //  (exact: the other terms are zeros)

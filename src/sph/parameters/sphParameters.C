@@ -43,6 +43,7 @@ Foam::sphParameters::sphParameters
     boundaryLayers = settings.getLabel("boundaryLayers", 0, 0, 20);
 
     alphaField = settings.getWord("alphaField", "alpha.water");
+    meshFields = settings.getOnOff("meshFields", true);
 
     maxLostFraction = settings.getScalar("maxLostFraction", 0.01, 0, 1);
 

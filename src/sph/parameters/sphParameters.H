@@ -67,6 +67,10 @@ public:
         //- Name of the volume-fraction field holding the water
         word alphaField;
 
+        //- Whether interFoam's fields are computed from the particles for
+        //  OpenFOAM's own function objects of the case (sphMeshFields)
+        bool meshFields;
+
         //- Stop when more than this fraction of fluid particles is lost
         scalar maxLostFraction;
 

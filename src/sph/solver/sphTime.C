@@ -35,3 +35,13 @@ Foam::Time& Foam::sphTime::operator++()
     startTime_ = start;
     return *this;
 }
+
+
+bool Foam::sphTime::run() const
+{
+    if (beforeFunctionObjects_)
+    {
+        beforeFunctionObjects_();
+    }
+    return Time::run();
+}

@@ -25,6 +25,7 @@ SourceFiles
 #define sphTime_H
 
 #include "Time.H"
+#include <functional>
 
 namespace Foam
 {
@@ -34,6 +35,9 @@ class sphTime
     public Time
 {
     scalar writeOrigin_;
+
+    //- Called before the function objects run (in run())
+    std::function<void()> beforeFunctionObjects_;
 
 public:
 
@@ -45,6 +49,16 @@ public:
 
     //- Advance as Time does, with write times counted from the origin
     virtual Time& operator++();
+
+    //- What to do before each call of the function objects (the fields
+    //  they may read computed from the particles)
+    void beforeFunctionObjects(std::function<void()> f)
+    {
+        beforeFunctionObjects_ = std::move(f);
+    }
+
+    //- As Time::run, after beforeFunctionObjects
+    virtual bool run() const;
 };
 
 }
