@@ -43,7 +43,7 @@ inline dictionary parse(const string& text)
 
 //- Settings as constant/sphProperties would give them: the source paper's
 //  plain scheme (the project's etc/caseDicts/paperScheme, docs/
-//  physics.md), whose answers the tests compute by hand, so that they do not
+//  validation.md), whose answers the tests compute by hand, so that they do not
 //  move with the project's defaults; then the given entries, which replace
 //  the scheme's
 inline dictionary settings(const string& entries)
