@@ -12,6 +12,7 @@
 #include "uniformDimensionedFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "PstreamBuffers.H"
+#include "HashSet.H"
 
 namespace
 {
@@ -46,6 +47,22 @@ bool acts(const Foam::timeControl& c, const Time& t)
         default:
             return true;
     }
+}
+
+
+//- Whether the function object of this type and dictionary reads fields
+//  only when it writes: OpenFOAM's samplers do nothing in execute(),
+//  whose control runs at every step unless set
+bool readsOnWrite(const word& type, const dictionary& dict)
+{
+    static const wordHashSet writeOnly
+    {
+        "probes", "patchProbes", "sets", "fieldMinMax", "volFieldValue",
+        "surfaceFieldValue", "writeObjects"
+    };
+    return
+        writeOnly.found(type)
+     || (type == "surfaces" && !dict.getOrDefault("sampleOnExecute", false));
 }
 
 
@@ -164,10 +181,17 @@ bool Foam::sphMeshFields::needed() const
             }
             continue;
         }
+        const word& type = tc->filter().type();
         if
         (
-            !isProjectType(tc->filter().type())
-         && (acts(tc->executeControl(), t) || acts(tc->writeControl(), t))
+            !isProjectType(type)
+         && (
+                acts(tc->writeControl(), t)
+             || (
+                    !readsOnWrite(type, tc->dict())
+                 && acts(tc->executeControl(), t)
+                )
+            )
         )
         {
             return true;

@@ -24,7 +24,10 @@ Description
 
     at the cell centres, with zeroGradient patches. They are computed only
     before a step at which a function object other than the project's SPH
-    ones will run or write (by its executeControl and writeControl), and
+    ones will write (its writeControl) or will run and read fields there
+    (its executeControl; OpenFOAM's probes, sets, surfaces, fieldMinMax,
+    volFieldValue, surfaceFieldValue and writeObjects read them only when
+    they write), and
     never written with the time folders (writeObjects writes them where a
     case asks). A mesh that moves as a whole (a sloshing tank) is sampled
     where the tank is: its cell centres taken by the motion of the time.
