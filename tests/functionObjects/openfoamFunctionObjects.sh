@@ -13,6 +13,10 @@
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
 plan 9
 
+# One thread per rank: 3 ranks of 2 threads on 2 cores make every OpenMP
+# barrier wait for a descheduled thread (200 s instead of 2)
+export OMP_NUM_THREADS=1
+
 source="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/damBreak/damBreak"
 case="$testRunDir/openfoamDamBreak"
 rm -rf "$case" "$case.parallel"
