@@ -18,12 +18,13 @@
 #   particles moved by V t; the same with the symplectic scheme and mdbc.
 # - OpenFOAM's waveMakerPiston (dx = 2 cm, 1 s): the paddle's particles
 #   move as moveDynamicMesh moves the paddle's points (its waveMaker
-#   condition in 0/pointDisplacement), to 1e-12 m.
+#   condition in 0/pointDisplacement), to 1e-12 m; mass exact; 1 and 2
+#   threads, a restart at 0.5 s, 2 and 3 ranks give the same particles.
 # - Bad input: a motion solver sphFoam cannot follow, a displacement
 #   solver without 0/pointDisplacement, a cellZone the mesh has not, an
 #   unknown motion function.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 23
+plan 29
 
 foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
 
@@ -188,25 +189,68 @@ runChecker "moving tank, symplectic, mdbc" "$testLib/checkMovingWalls.py" \
 # 0/pointDisplacement moves its points, to round-off; the flume's far end
 # (waveVelocity with shallowWaterAbsorption in constant/waveProperties) is
 # a wall
-piston="$testRunDir/movingWalls_waveMakerPiston"
-rm -rf "$piston"
-cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerPiston" "$piston"
-cp "$tutorials/sloshingTank2D/constant/sphProperties" "$piston/constant/"
-setEntry "$piston" constant/sphProperties dx 0.02
-setEntry "$piston" system/controlDict endTime 1
-setEntry "$piston" system/controlDict writeInterval 0.25
-(
-    cd "$piston" || exit 1
-    cp -r 0.orig 0
-    blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1
-)
-if runSolver "$piston" && grep -q "^Wall patch leftwall moves as its waveMaker condition" \
+pistonCase()
+{
+    local c="$testRunDir/movingWalls_$1"
+    rm -rf "$c"
+    cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerPiston" "$c"
+    cp "$tutorials/sloshingTank2D/constant/sphProperties" "$c/constant/"
+    setEntry "$c" constant/sphProperties dx 0.02
+    setEntry "$c" system/controlDict endTime 1
+    setEntry "$c" system/controlDict writeInterval 0.25
+    (
+        cd "$c" || exit 1
+        cp -r 0.orig 0
+        blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1
+    ) || { echo "pistonCase: $1 failed" 1>&2; return 1; }
+    echo "$c"
+}
+piston="$(pistonCase waveMakerPiston)" || exit 1
+if OMP_NUM_THREADS=1 runSolver "$piston" \
+    && grep -q "^Wall patch leftwall moves as its waveMaker condition" \
     "$piston/log.sphFoam"
 then
     pass "waveMakerPiston runs, the paddle moved by its waveMaker condition"
 else
     fail "waveMakerPiston runs" "$(grep -A4 "FATAL" "$piston/log.sphFoam" | head -n 6)"
 fi
+runChecker "waveMakerPiston: mass" "$testLib/checkMassExact.py" \
+    "waveMakerPiston: mass exact at every write" "$piston"
+# The laws with a displaced wall: 2 threads, a restart in the middle of
+# the paddle's stroke, 2 and 3 ranks (the flume split along it)
+pistonTwo="$(pistonCase waveMakerPistonThreads2)" || exit 1
+OMP_NUM_THREADS=2 check "waveMakerPiston on 2 threads" runSolver "$pistonTwo"
+sameResults "waveMakerPiston: 1 and 2 threads give the same files" \
+    "$piston" "$pistonTwo" 1 10
+pistonHalf="$(pistonCase waveMakerPistonRestart)" || exit 1
+if OMP_NUM_THREADS=2 restartAt "waveMakerPiston: restart" "$pistonHalf" 0.5
+then
+    sameResults "waveMakerPiston: restart at 0.5 s equals the uninterrupted run" \
+        "$piston" "$pistonHalf" 1 10
+else
+    fail "waveMakerPiston: restart at 0.5 s equals the uninterrupted run" "run failed"
+fi
+for n in 2 3
+do
+    par="$(pistonCase "waveMakerPistonRanks$n")" || exit 1
+    cat > "$par/system/decomposeParDict" <<EOF2
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $n;
+method          simple;
+coeffs          { n ($n 1 1); order xyz; }
+EOF2
+    decomposePar -case "$par" -force > "$par/log.decomposePar" 2>&1
+    if OMP_NUM_THREADS=1 runParallel "$par" "$n" \
+        && grep -qw "^End" "$par/log.sphFoam"
+    then
+        runChecker "waveMakerPiston: $n ranks" "$testLib/checkSameParticles.py" \
+            "waveMakerPiston: $n ranks give the serial run's particles at 1 s" \
+            "$piston" "$par" 1
+    else
+        fail "waveMakerPiston: $n ranks give the serial run's particles" \
+            "$(grep -A4 "FATAL" "$par/log.sphFoam" | head -n 6)"
+    fi
+done
 pistonMesh="$testRunDir/movingWalls_waveMakerPistonMesh"
 rm -rf "$pistonMesh"
 cp -r "$piston" "$pistonMesh"
