@@ -7,7 +7,7 @@
 # sphSurgeFront the tank width, sphToMesh the water volume; their VOF twins
 # in interFoam write the same files with the same answers.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 21
+plan 23
 
 case="$(prepareCase "$tutorials/hydrostaticTank" functionObjects)" || exit 1
 # Three wall patches, for the force on each

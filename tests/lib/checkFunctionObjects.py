@@ -84,3 +84,14 @@ for name, comp, exact in (("forceLeft", 1, -0.5 * w * H * H),
     report("sphWallForce %s: %.4g N within 3%% of the hydrostatic %.4g N"
            " (%+.2f%%)" % (name, mean, exact, 100 * err), abs(err) < 0.03,
            "force %g, expected %g" % (mean, exact))
+# and its moment about CofR (0 0 0), the left wall's foot: w H^3/6 on the
+# left wall (the force at H/3), -w H W^2/2 on the floor (at W/2)
+for name, exact in (("forceLeft", w * H ** 3 / 6),
+                    ("forceBottom", -0.5 * w * H * a.width ** 2)):
+    cols = pp.columns(pp.output(a.sph, name, "moment.dat"))
+    late = [i for i, t in enumerate(cols[0]) if t >= 0.5]
+    mean = sum(cols[3][i] for i in late) / len(late)
+    err = mean / exact - 1
+    report("sphWallForce %s: moment %.4g N m within 3%% of the hydrostatic"
+           " %.4g N m (%+.2f%%)" % (name, mean, exact, 100 * err),
+           abs(err) < 0.03, "moment %g, expected %g" % (mean, exact))

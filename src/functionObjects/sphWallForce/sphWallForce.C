@@ -40,6 +40,7 @@ Foam::functionObjects::sphWallForce::sphWallForce
 bool Foam::functionObjects::sphWallForce::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
+    CofR_ = dict.getOrDefault<point>("CofR", Zero);
     const wordRes names(dict.get<wordRes>("patches"));
     patches_ = mesh_.boundaryMesh().patchSet(names);
     // The wall surfaces of constant/sphProperties count as patches after
@@ -84,6 +85,7 @@ bool Foam::functionObjects::sphWallForce::read(const dictionary& dict)
             << surfaceNames_ << exit(FatalIOError);
     }
     file_.clear();
+    momentFile_.clear();
     return true;
 }
 
@@ -98,35 +100,48 @@ bool Foam::functionObjects::sphWallForce::write()
 
     vectorField F;
     sphInteraction::boundaryForces(*s, F);
+    // Each particle's moment about CofR, at the particle (where the walls
+    // are now, if they move)
+    vectorField M(F.size());
     forAll(F, i)
     {
         if (!patches_.found(s->boundary.patch[i]))
         {
             F[i] = Zero;
         }
+        M[i] = (s->boundary.r[i] - CofR_) ^ F[i];
     }
+    const scalar depth = sphSampling::depth(mesh_);
     const vector total =
-        sphSampling::depth(mesh_)
-       *sphSampling::sumByCell(s->boundaryCells, s->boundary, F);
+        depth*sphSampling::sumByCell(s->boundaryCells, s->boundary, F);
+    const vector moment =
+        depth*sphSampling::sumByCell(s->boundaryCells, s->boundary, M);
 
     if (!file_)
     {
-        file_ = functionObjectTools::newFile(*this, time_, "force.dat");
-        *file_ << "# Force of the water on patches";
+        string patches;
         const label nPatches = mesh_.boundaryMesh().size();
         for (const label patchi : patches_.sortedToc())
         {
-            *file_ << ' '
-                << (
-                       patchi < nPatches
-                     ? mesh_.boundaryMesh()[patchi].name()
-                     : surfaceNames_[patchi - nPatches]
-                   );
+            patches += ' ';
+            patches +=
+                patchi < nPatches
+              ? mesh_.boundaryMesh()[patchi].name()
+              : surfaceNames_[patchi - nPatches];
         }
-        *file_ << " (" << type() << ")" << nl
+        file_ = functionObjectTools::newFile(*this, time_, "force.dat");
+        *file_ << "# Force of the water on patches" << patches.c_str()
+            << " (" << type() << ")" << nl
             << "# Time" << tab << "Fx" << tab << "Fy" << tab << "Fz" << endl;
+        momentFile_ =
+            functionObjectTools::newFile(*this, time_, "moment.dat");
+        *momentFile_ << "# Moment of the water on patches" << patches.c_str()
+            << " about CofR " << CofR_ << " (" << type() << ")" << nl
+            << "# Time" << tab << "Mx" << tab << "My" << tab << "Mz" << endl;
     }
     *file_ << time_.timeOutputValue() << tab << total.x() << tab << total.y()
         << tab << total.z() << endl;
+    *momentFile_ << time_.timeOutputValue() << tab << moment.x() << tab
+        << moment.y() << tab << moment.z() << endl;
     return true;
 }

@@ -9,11 +9,13 @@ Class
 Description
     Force of the water on wall patches, and on the wall surfaces of
     constant/sphProperties (an STL obstacle, named as there), summed over
-    the boundary particles behind them (each the reaction of the pressure and viscous terms it
-    exerts on the fluid). Written to postProcessing/<name>/<startTime>/
-    force.dat: the time and the force vector. As OpenFOAM's forces does, a
-    2D case reports the force on the mesh's thickness (the SPH particles
-    carry mass per unit depth).
+    the boundary particles behind them (each the reaction of the pressure
+    and viscous terms it exerts on the fluid), and its moment about CofR
+    (default (0 0 0)), each particle's force taken at the particle, where
+    the walls are now if they move. Written to
+    postProcessing/<name>/<startTime>/force.dat and moment.dat: the time
+    and the vector. As OpenFOAM's forces does, a 2D case reports them on
+    the mesh's thickness (the SPH particles carry mass per unit depth).
 
     Usage:
     \verbatim
@@ -21,6 +23,7 @@ Description
     {
         type            sphWallForce;
         patches         (rightWall);
+        CofR            (0 0 0);    // optional
         writeControl    timeStep;
         writeInterval   10;
     }
@@ -50,8 +53,11 @@ class sphWallForce
     labelHashSet patches_;
     //- The wall surfaces of constant/sphProperties, in their order
     wordList surfaceNames_;
+    //- The point moments are taken about
+    point CofR_;
     bool warned_;
     autoPtr<OFstream> file_;
+    autoPtr<OFstream> momentFile_;
 
 public:
 
