@@ -22,8 +22,15 @@
         AXIS = AT at rest, e.g. a piston): at every time sphFoam wrote, its
         boundary particles (those behind the plane, within the patch's
         extent in the other directions) have moved by what OpenFOAM's
-        moveDynamicMesh moved the patch's points (their mean displacement;
-        a piston's points move alike), within TOL metres. One line.
+        moveDynamicMesh moved the patch's points (interpolated along the
+        patch at the particle's place: a flap's points move by their
+        height), within TOL metres. One line.
+
+    checkMovingWalls.py above NAME SPHCASE AXIS AT
+        A flume's floor, the plane AXIS = AT: at every time sphFoam wrote,
+        every fluid particle lies above it (a paddle drawn back must not
+        let water out under it). Says how far the water went behind the
+        paddle's place at rest (x < 0). One line.
 
     checkMovingWalls.py comoving NAME SPHCASE VX VY VZ H TOL
         A tank moving at the uniform velocity V with water that starts at
@@ -164,15 +171,24 @@ def displaced(name, sph, meshcase, axis, at, tol):
         span = hi[k] - lo[k]
         if span > 0:
             behind &= (b0[:, k] > lo[k]) & (b0[:, k] < hi[k])
+    # The patch's points along it (one side of a 2D mesh's thickness): a
+    # particle takes their displacement interpolated at its place
+    along = max(others, key=lambda k: hi[k] - lo[k])
+    side = [k for k in others if k != along][0]
+    order = np.nonzero(np.abs(p0[onPatch][:, side] - lo[side]) < 1e-9)[0]
+    order = order[np.argsort(p0[onPatch][order, along])]
+    s_ = p0[onPatch][order, along]
     worst, where, n, largest = 0.0, None, 0, 0.0
     for t in times[1:]:
         if not os.path.isdir(os.path.join(meshcase, t, "polyMesh")):
             print("FAIL %s: no moved mesh at time %s" % (name, t))
             return
-        d = (mesh_points(meshcase, t) - p0)[onPatch].mean(axis=0)
+        d = (mesh_points(meshcase, t) - p0)[onPatch][order]
+        expect = np.stack([np.interp(b0[behind, along], s_, d[:, k])
+                           for k in range(3)], axis=1)
         moved = boundary_positions(sph, t)[behind] - b0[behind]
-        err = np.abs(moved - d).max()
-        largest = max(largest, np.linalg.norm(d))
+        err = np.abs(moved - expect).max()
+        largest = max(largest, np.linalg.norm(d, axis=1).max())
         if err > worst:
             worst, where = err, t
         n += 1
@@ -181,6 +197,20 @@ def displaced(name, sph, meshcase, axis, at, tol):
           "largest difference %.3g m at t = %s)"
           % ("PASS" if ok else "FAIL", name, behind.sum(), n, largest, worst,
              where))
+
+
+def above(name, sph, axis, at):
+    times = written_times(sph)
+    lowest, back = math.inf, math.inf
+    for t in times:
+        r = np.array(ff.cloud(sph, t)["position"])
+        lowest = min(lowest, r[:, axis].min())
+        back = min(back, r[:, 0].min())
+    ok = lowest > at and len(times) > 1
+    print("%s %s (%d times, lowest particle %.4g m above the floor, the "
+          "water %.4g m behind the paddle's place at rest)"
+          % ("PASS" if ok else "FAIL", name, len(times), lowest - at,
+             max(0.0, -back)))
 
 
 def comoving(name, sph, v, H, tol):
@@ -217,6 +247,8 @@ if __name__ == "__main__":
     elif mode == "displaced":
         displaced(name, sys.argv[3], sys.argv[4], int(sys.argv[5]),
                   float(sys.argv[6]), float(sys.argv[7]))
+    elif mode == "above":
+        above(name, sys.argv[3], int(sys.argv[4]), float(sys.argv[5]))
     elif mode == "comoving":
         comoving(name, sys.argv[3], [float(x) for x in sys.argv[4:7]],
                  float(sys.argv[7]), float(sys.argv[8]))

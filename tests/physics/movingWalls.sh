@@ -18,13 +18,17 @@
 #   particles moved by V t; the same with the symplectic scheme and mdbc.
 # - OpenFOAM's waveMakerPiston (dx = 2 cm, 1 s): the paddle's particles
 #   move as moveDynamicMesh moves the paddle's points (its waveMaker
-#   condition in 0/pointDisplacement), to 1e-12 m; mass exact; 1 and 2
-#   threads, a restart at 0.5 s, 2 and 3 ranks give the same particles.
+#   condition in 0/pointDisplacement), to 1e-12 m; the floor's layers
+#   reach under the paddle drawn back and no particle goes below it; mass
+#   exact; 1 and 2 threads, a run killed after 0.5 s and restarted, 2 and
+#   3 ranks give the same particles. OpenFOAM's waveMakerFlap (0.5 s):
+#   the flap's particles move as moveDynamicMesh moves its points (by
+#   their height), to 1e-12 m.
 # - Bad input: a motion solver sphFoam cannot follow, a displacement
 #   solver without 0/pointDisplacement, a cellZone the mesh has not, an
 #   unknown motion function.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 29
+plan 34
 
 foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
 
@@ -62,6 +66,29 @@ restartAt()
     setEntry "$c" system/controlDict endTime "$end"
     setEntry "$c" system/controlDict startFrom latestTime
     runSolver "$c" || { fail "$1" "second half: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
+}
+
+# killedRestart NAME CASE TIME: the case killed after its write at TIME,
+# then run on from the last time it wrote to its endTime (the run's first
+# endTime stands: the still walls under a displaced one are seeded for it)
+killedRestart()
+{
+    local c="$2" pid
+    OMP_NUM_THREADS=2 sphFoam -case "$c" > "$c/log.sphFoam" 2>&1 &
+    pid=$!
+    waitForWrite "$c" "$3"
+    kill -9 $pid 2> /dev/null
+    wait $pid 2> /dev/null
+    mv "$c/log.sphFoam" "$c/log.sphFoam.first"
+    if grep -qw "^End" "$c/log.sphFoam.first"
+    then
+        fail "$1" "the run ended before it was killed"
+        return 1
+    fi
+    setEntry "$c" system/controlDict startFrom latestTime
+    OMP_NUM_THREADS=2 runSolver "$c" \
+        && grep -q "^Restart from sphCloud at time" "$c/log.sphFoam" \
+        || { fail "$1" "second part: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
 }
 
 # --- OpenFOAM's sloshingTank2D
@@ -189,11 +216,13 @@ runChecker "moving tank, symplectic, mdbc" "$testLib/checkMovingWalls.py" \
 # 0/pointDisplacement moves its points, to round-off; the flume's far end
 # (waveVelocity with shallowWaterAbsorption in constant/waveProperties) is
 # a wall
+# pistonCase NAME [CASE]: OpenFOAM's waveMakerPiston (or another of its
+# waves tutorials), 1 s at dx = 2 cm, meshed and set; prints its directory
 pistonCase()
 {
     local c="$testRunDir/movingWalls_$1"
     rm -rf "$c"
-    cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerPiston" "$c"
+    cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/${2:-waveMakerPiston}" "$c"
     cp "$tutorials/sloshingTank2D/constant/sphProperties" "$c/constant/"
     setEntry "$c" constant/sphProperties dx 0.02
     setEntry "$c" system/controlDict endTime 1
@@ -216,19 +245,29 @@ else
 fi
 runChecker "waveMakerPiston: mass" "$testLib/checkMassExact.py" \
     "waveMakerPiston: mass exact at every write" "$piston"
-# The laws with a displaced wall: 2 threads, a restart in the middle of
-# the paddle's stroke, 2 and 3 ranks (the flume split along it)
+if grep -q "wall patch leftwall goes back up to 0.0166" "$piston/log.sphFoam"
+then
+    pass "waveMakerPiston: the floor is seeded under the paddle drawn back"
+else
+    fail "waveMakerPiston: the floor is seeded under the paddle drawn back" \
+        "$(grep -m1 "goes back" "$piston/log.sphFoam")"
+fi
+runChecker "waveMakerPiston: inside" "$testLib/checkMovingWalls.py" above \
+    "waveMakerPiston: no fluid particle below the floor" "$piston" 2 0
+# The laws with a displaced wall: 2 threads, a run killed in the middle of
+# the paddle's stroke and restarted, 2 and 3 ranks (the flume split along
+# it)
 pistonTwo="$(pistonCase waveMakerPistonThreads2)" || exit 1
 OMP_NUM_THREADS=2 check "waveMakerPiston on 2 threads" runSolver "$pistonTwo"
 sameResults "waveMakerPiston: 1 and 2 threads give the same files" \
     "$piston" "$pistonTwo" 1 10
 pistonHalf="$(pistonCase waveMakerPistonRestart)" || exit 1
-if OMP_NUM_THREADS=2 restartAt "waveMakerPiston: restart" "$pistonHalf" 0.5
+if killedRestart "waveMakerPiston: restart" "$pistonHalf" 0.5
 then
-    sameResults "waveMakerPiston: restart at 0.5 s equals the uninterrupted run" \
+    sameResults "waveMakerPiston: killed after 0.5 s and restarted, equals the uninterrupted run" \
         "$piston" "$pistonHalf" 1 10
 else
-    fail "waveMakerPiston: restart at 0.5 s equals the uninterrupted run" "run failed"
+    fail "waveMakerPiston: killed after 0.5 s and restarted, equals the uninterrupted run" "run failed"
 fi
 for n in 2 3
 do
@@ -257,10 +296,40 @@ cp -r "$piston" "$pistonMesh"
 rm -rf "$pistonMesh"/[1-9]* "$pistonMesh"/0.[0-9]*
 setEntry "$pistonMesh" system/controlDict writePrecision 17
 setEntry "$pistonMesh" system/controlDict libs "(waveModels)"
+# (the patch's points are set by its condition at each time: large
+# steps of the mesh's own solver put them where small ones do)
+setEntry "$pistonMesh" system/controlDict deltaT 0.05
 (cd "$pistonMesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
 runChecker "waveMakerPiston: paddle" "$testLib/checkMovingWalls.py" \
     displaced "waveMakerPiston: paddle particles moved as moveDynamicMesh moves the paddle" \
     "$piston" "$pistonMesh" 0 0 1e-12
+
+# --- OpenFOAM's waveMakerFlap (0.5 s): the flap's particles move as
+# moveDynamicMesh moves its points, by their height
+flap="$(pistonCase waveMakerFlap waveMakerFlap)" || exit 1
+setEntry "$flap" system/controlDict endTime 0.5
+if runSolver "$flap" && grep -q "^Wall patch leftwall moves as its waveMaker condition" \
+    "$flap/log.sphFoam"
+then
+    pass "waveMakerFlap runs, the flap moved by its waveMaker condition"
+else
+    fail "waveMakerFlap runs" "$(grep -A4 "FATAL" "$flap/log.sphFoam" | head -n 6)"
+fi
+flapMesh="$testRunDir/movingWalls_waveMakerFlapMesh"
+rm -rf "$flapMesh"
+cp -r "$flap" "$flapMesh"
+rm -rf "$flapMesh"/[1-9]* "$flapMesh"/0.[0-9]*
+setEntry "$flapMesh" system/controlDict writePrecision 17
+setEntry "$flapMesh" system/controlDict libs "(waveModels)"
+# (the patch's points are set by its condition at each time: large
+# steps of the mesh's own solver put them where small ones do)
+setEntry "$flapMesh" system/controlDict deltaT 0.05
+(cd "$flapMesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+runChecker "waveMakerFlap: flap" "$testLib/checkMovingWalls.py" \
+    displaced "waveMakerFlap: flap particles moved as moveDynamicMesh moves the flap" \
+    "$flap" "$flapMesh" 0 0 1e-12
+runChecker "waveMakerFlap: inside" "$testLib/checkMovingWalls.py" above \
+    "waveMakerFlap: no fluid particle below the floor" "$flap" 2 0
 
 # --- Bad input
 badMotion()

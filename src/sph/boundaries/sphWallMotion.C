@@ -483,6 +483,38 @@ Foam::boundBox Foam::sphWallMotion::sweep
 }
 
 
+Foam::Map<Foam::scalar> Foam::sphWallMotion::drawnBack
+(
+    const scalar t0,
+    const scalar t1
+) const
+{
+    const label nSamples = 1000;
+    scalarField back(displacedPatches_.size(), Zero);
+    for (label k = 0; k <= nSamples && back.size(); ++k)
+    {
+        const scalar t = t0 + (t1 - t0)*k/nSamples;
+        const List<List<Pair<vector>>>& ends = segmentEnds(t);
+        forAll(ends, patch)
+        {
+            forAll(ends[patch], seg)
+            {
+                const vector& n = segmentNormal_[patch][seg];
+                const Pair<vector>& d = ends[patch][seg];
+                back[patch] =
+                    max(back[patch], max(d.first() & n, d.second() & n));
+            }
+        }
+    }
+    Map<scalar> result;
+    forAll(displacedPatches_, patch)
+    {
+        result.insert(displacedPatches_[patch], back[patch]);
+    }
+    return result;
+}
+
+
 Foam::scalar Foam::sphWallMotion::largestMove
 (
     const pointField& points,
@@ -644,6 +676,7 @@ void Foam::sphWallMotion::collectSegments()
     segmentPoints_.setSize(nP);
     segmentStart_.setSize(nP);
     segmentEnd_.setSize(nP);
+    segmentNormal_.setSize(nP);
     forAll(displacedPatches_, k)
     {
         const polyPatch& pp =
@@ -652,8 +685,10 @@ void Foam::sphWallMotion::collectSegments()
         // In 2D the face's points on its lower side in the empty
         // direction (a one-cell-thick mesh's face has two there)
         DynamicList<labelPair> mine(pp.size());
-        for (const face& f : pp.localFaces())
+        DynamicList<vector> normals(pp.size());
+        forAll(pp.localFaces(), facei)
         {
+            const face& f = pp.localFaces()[facei];
             scalar lo = GREAT;
             for (const label pi : f) lo = min(lo, local[pi][emptyDir_]);
             DynamicList<label> side(2);
@@ -664,6 +699,7 @@ void Foam::sphWallMotion::collectSegments()
             if (side.size() == 2)
             {
                 mine.append(labelPair(side[0], side[1]));
+                normals.append(normalised(pp.faceAreas()[facei]));
             }
         }
         segmentPoints_[k].transfer(mine);
@@ -687,6 +723,16 @@ void Foam::sphWallMotion::collectSegments()
             ListListOps::combine<pointField>(starts, accessOp<pointField>());
         segmentEnd_[k] =
             ListListOps::combine<pointField>(ends, accessOp<pointField>());
+
+        List<vectorField> allNormals(Pstream::nProcs());
+        allNormals[Pstream::myProcNo()] = normals;
+        Pstream::gatherList(allNormals);
+        Pstream::scatterList(allNormals);
+        segmentNormal_[k] =
+            ListListOps::combine<vectorField>
+            (
+                allNormals, accessOp<vectorField>()
+            );
     }
 }
 

@@ -103,6 +103,8 @@ class sphWallMotion
         List<List<labelPair>> segmentPoints_;
         List<pointField> segmentStart_;
         List<pointField> segmentEnd_;
+        //- The outward unit normal of each segment's face at rest
+        List<vectorField> segmentNormal_;
 
         //- Boundary particles of displaced patches, by id: the patch (its
         //  index in displacedPatches_), the segment, and the weight of the
@@ -224,6 +226,11 @@ public:
         //  (sampled), not in the empty direction
         boundBox sweep(const boundBox& box, const scalar t0, const scalar t1)
             const;
+
+        //- Each displaced patch and how far it goes back behind its faces
+        //  at rest (along their outward normals) from t0 to t1, sampled:
+        //  the still walls' layers are seeded to reach under it
+        Map<scalar> drawnBack(const scalar t0, const scalar t1) const;
 
         //- The largest distance the walls are moved from the seeded points
         //  at time t

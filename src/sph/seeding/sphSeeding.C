@@ -46,6 +46,7 @@ struct nearestWall
     Foam::scalar dWall2 = Foam::VGREAT;
     Foam::scalar dOpen2 = Foam::VGREAT;
     Foam::point wallPoint = Foam::Zero;
+    Foam::vector normal = Foam::Zero;
     Foam::label patch = -1;
 
     struct combine
@@ -56,6 +57,7 @@ struct nearestWall
             {
                 x.dWall2 = y.dWall2;
                 x.wallPoint = y.wallPoint;
+                x.normal = y.normal;
                 x.patch = y.patch;
             }
             x.dOpen2 = Foam::min(x.dOpen2, y.dOpen2);
@@ -67,19 +69,20 @@ struct nearestWall
     {
         return
             dWall2 == o.dWall2 && dOpen2 == o.dOpen2
-         && wallPoint == o.wallPoint && patch == o.patch;
+         && wallPoint == o.wallPoint && normal == o.normal
+         && patch == o.patch;
     }
     bool operator!=(const nearestWall& o) const { return !(*this == o); }
 };
 
 Foam::Ostream& operator<<(Foam::Ostream& os, const nearestWall& w)
 {
-    return os << w.dWall2 << w.dOpen2 << w.wallPoint << w.patch;
+    return os << w.dWall2 << w.dOpen2 << w.wallPoint << w.normal << w.patch;
 }
 
 Foam::Istream& operator>>(Foam::Istream& is, nearestWall& w)
 {
-    return is >> w.dWall2 >> w.dOpen2 >> w.wallPoint >> w.patch;
+    return is >> w.dWall2 >> w.dOpen2 >> w.wallPoint >> w.normal >> w.patch;
 }
 
 //- Dilate a lattice mask by k voxels along direction d (a running max)
@@ -152,7 +155,8 @@ Foam::sphSeeding::sphSeeding
     const dictionary& dict,
     const scalar dx,
     const label nLayers,
-    const volScalarField* alpha
+    const volScalarField* alpha,
+    const Map<scalar>& drawnBack
 )
 :
     nDims(mesh.nSolutionD()),
@@ -210,6 +214,15 @@ Foam::sphSeeding::sphSeeding
     const boundBox& bb = mesh.bounds();
     const Vector<label>& solD = mesh.solutionD();
 
+    // The lattice reaches past the mesh by the boundary layers, and by as
+    // far as a displaced wall goes back behind it
+    scalar farthestBack = 0;
+    forAllConstIters(drawnBack, iter)
+    {
+        farthestBack = max(farthestBack, iter.val());
+    }
+    const label margin = nLayers + label(std::ceil(farthestBack/dx - 1e-6));
+
     mask.n = labelVector(1, 1, 1);
     for (direction d = 0; d < 3; ++d)
     {
@@ -223,10 +236,10 @@ Foam::sphSeeding::sphSeeding
         }
         else
         {
-            mask.origin[d] = bb.min()[d] - nLayers*dx;
+            mask.origin[d] = bb.min()[d] - margin*dx;
             mask.spacing[d] = dx;
             const double count =
-                std::ceil(span/dx - 1e-6) + 2.0*nLayers;
+                std::ceil(span/dx - 1e-6) + 2.0*margin;
             if (count > 1e9)
             {
                 FatalIOErrorInFunction(dict)
@@ -381,6 +394,84 @@ Foam::sphSeeding::sphSeeding
         }
     }
 
+    // Wall faces of the patches that move by a displacement, and of those
+    // that stand still or move rigidly
+    DynamicList<label> displacedFaces;
+    DynamicList<label> stillFaces;
+    DynamicList<label> stillFacePatch;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if (!wallPatches[pp.index()] || isA<emptyPolyPatch>(pp))
+        {
+            continue;
+        }
+        const bool displaced = drawnBack.found(pp.index());
+        forAll(pp, i)
+        {
+            (displaced ? displacedFaces : stillFaces).append(pp.start() + i);
+            if (!displaced) stillFacePatch.append(pp.index());
+        }
+    }
+    treeBoundBox overall(mesh.points());
+    overall.inflate(1e-4);
+
+    // Where water follows a displaced wall drawn back: the outside points
+    // behind its faces (their foot on a face, not its edge) within the
+    // distance it goes back. The still walls' layers reach under them.
+    List<char> nearSwept(nPoints, char(0));
+    if (!drawnBack.empty())
+    {
+        const indexedOctree<treeDataFace> displacedTree
+        (
+            treeDataFace(false, mesh, displacedFaces), overall, 8, 10, 3.0
+        );
+        const scalar reach2 = sqr(farthestBack + 1e-6*dx);
+        label nSwept = 0;
+        forAll(inside, idx)
+        {
+            if (inside[idx] || displacedFaces.empty()) continue;
+            const point p = mask.centre(idx);
+            const pointIndexHit hit = displacedTree.findNearest(p, reach2);
+            if (!hit.hit()) continue;
+            const label facei = displacedFaces[hit.index()];
+            const vector n = normalised(mesh.faceAreas()[facei]);
+            const vector v = p - hit.hitPoint();
+            const scalar back = v & n;
+            const label patchi = mesh.boundaryMesh().whichPatch(facei);
+            if
+            (
+                back > 0 && mag(v - back*n) < 1e-6*dx
+             && back <= drawnBack[patchi] + 1e-6*dx
+            )
+            {
+                nearSwept[idx] = 1;
+                ++nSwept;
+            }
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::listCombineGather(nearSwept, maxEqOp<char>());
+            Pstream::listCombineScatter(nearSwept);
+        }
+        forAll(inside, idx)
+        {
+            if (inside[idx]) nearSwept[idx] = 1;
+        }
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (solD[d] != -1)
+            {
+                dilate(nearSwept, mask.n, d, nLayers);
+            }
+        }
+        forAllConstIters(drawnBack, iter)
+        {
+            Info<< "    wall patch " << mesh.boundaryMesh()[iter.key()].name()
+                << " goes back up to " << iter.val() << " m: the still"
+                << " walls reach under the water behind it" << endl;
+        }
+    }
+
     // Nearest wall and nearest open boundary face (empty and coupled
     // patches excluded): a point behind a wall is nearer to a wall face
     // than to any open face, and a face within half a voxel diagonal
@@ -402,8 +493,6 @@ Foam::sphSeeding::sphSeeding
             if (wall) wallFacePatch.append(pp.index());
         }
     }
-    treeBoundBox overall(mesh.points());
-    overall.inflate(1e-4);
     const indexedOctree<treeDataFace> wallTree
     (
         treeDataFace(false, mesh, wallFaces), overall, 8, 10, 3.0
@@ -418,19 +507,29 @@ Foam::sphSeeding::sphSeeding
     {
         if (solD[d] != -1) halfDiag2 += sqr(0.5*dx);
     }
-    const scalar searchRadius2 = sqr((nLayers + 1)*dx)*nDims;
+    const scalar searchRadius2 = sqr((nLayers + 1)*dx + farthestBack)*nDims;
 
     // The nearest wall and open faces of the lattice points near a wall,
     // among this rank's faces; in parallel the nearest over all ranks
     DynamicList<label> nearWallPoints;
     forAll(inside, idx)
     {
-        if (inside[idx] ? nearOutside[idx] : nearInside[idx])
+        if (inside[idx] ? nearOutside[idx] : (nearInside[idx] || nearSwept[idx]))
         {
             nearWallPoints.append(idx);
         }
     }
     List<nearestWall> nearest(nearWallPoints.size());
+    // Beside a displaced wall: the nearest of the other walls
+    List<nearestWall> nearestStill(drawnBack.empty() ? 0 : nearest.size());
+    const indexedOctree<treeDataFace> stillTree
+    (
+        treeDataFace
+        (
+            false, mesh, drawnBack.empty() ? labelList() : labelList(stillFaces)
+        ),
+        overall, 8, 10, 3.0
+    );
     forAll(nearWallPoints, n)
     {
         const point p = mask.centre(nearWallPoints[n]);
@@ -447,7 +546,21 @@ Foam::sphSeeding::sphSeeding
         {
             w.dWall2 = magSqr(wall.hitPoint() - p);
             w.wallPoint = wall.hitPoint();
+            w.normal = normalised(mesh.faceAreas()[wallFaces[wall.index()]]);
             w.patch = wallFacePatch[wall.index()];
+        }
+        if (nearestStill.size() && stillFaces.size())
+        {
+            const pointIndexHit still = stillTree.findNearest(p, searchRadius2);
+            if (still.hit())
+            {
+                nearestWall& s = nearestStill[n];
+                s.dWall2 = magSqr(still.hitPoint() - p);
+                s.wallPoint = still.hitPoint();
+                s.normal =
+                    normalised(mesh.faceAreas()[stillFaces[still.index()]]);
+                s.patch = stillFacePatch[still.index()];
+            }
         }
         if (open.hit())
         {
@@ -458,6 +571,8 @@ Foam::sphSeeding::sphSeeding
     {
         Pstream::listCombineGather(nearest, nearestWall::combine());
         Pstream::listCombineScatter(nearest);
+        Pstream::listCombineGather(nearestStill, nearestWall::combine());
+        Pstream::listCombineScatter(nearestStill);
     }
     // The wall surfaces, where nearer than the wall patches and within
     // the mesh's bounds (an obstacle's STL may reach through the floor:
@@ -511,10 +626,42 @@ Foam::sphSeeding::sphSeeding
     forAll(nearWallPoints, n)
     {
         const label idx = nearWallPoints[n];
-        const nearestWall& w = nearest[n];
-        if (min(w.dWall2, w.dOpen2) < halfDiag2)
+        if (min(nearest[n].dWall2, nearest[n].dOpen2) < halfDiag2)
         {
             mask.states[idx] = sphDomainMask::CUT;
+        }
+        nearestWall w = nearest[n];
+        if (!drawnBack.empty() && !inside[idx])
+        {
+            const point p = mask.centre(idx);
+            const vector v = p - w.wallPoint;
+            const bool behindFace = mag(v - (v & w.normal)*w.normal) < 1e-6*dx;
+            if (w.patch >= 0 && drawnBack.found(w.patch))
+            {
+                // The displaced wall keeps its layers behind its faces;
+                // the corners beside it are the still walls'
+                if (behindFace && !nearInside[idx])
+                {
+                    continue;
+                }
+                if (!behindFace && nearestStill[n].patch >= 0)
+                {
+                    w.dWall2 = nearestStill[n].dWall2;
+                    w.wallPoint = nearestStill[n].wallPoint;
+                    w.normal = nearestStill[n].normal;
+                    w.patch = nearestStill[n].patch;
+                }
+            }
+            // A still wall's layer under the water behind a displaced
+            // wall, past the still wall's edge: its foot on the wall's
+            // plane
+            if
+            (
+                w.patch >= 0 && !drawnBack.found(w.patch) && !nearInside[idx]
+            )
+            {
+                w.wallPoint = p - ((p - w.wallPoint) & w.normal)*w.normal;
+            }
         }
         if
         (

@@ -30,6 +30,7 @@ SourceFiles
 #include "volFields.H"
 #include "meshSearch.H"
 #include "sphDomainMask.H"
+#include "Map.H"
 
 namespace Foam
 {
@@ -88,6 +89,10 @@ public:
         //  the boundary particles and the mask are made (a restart).
         //  dict is the settings dictionary named in errors about dx; search
         //  locates the lattice points in the mesh (pointLocation).
+        //  drawnBack: the wall patches that move by a displacement, and how
+        //  far each goes back behind its faces at rest; the still walls'
+        //  layers reach under the water that follows it (a piston's floor),
+        //  and the corners beside it are the still walls'.
         sphSeeding
         (
             const fvMesh& mesh,
@@ -95,7 +100,8 @@ public:
             const dictionary& dict,
             const scalar dx,
             const label nLayers,
-            const volScalarField* alpha
+            const volScalarField* alpha,
+            const Map<scalar>& drawnBack = Map<scalar>()
         );
 
     // Member Functions

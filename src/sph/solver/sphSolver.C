@@ -7,6 +7,7 @@
 #include "sphSolver.H"
 #include "sphWallPacking.H"
 #include "sphSolidSurfaces.H"
+#include "sphWallPatches.H"
 #include "sphStateIO.H"
 #include "sphTime.H"
 #include "sphInteraction.H"
@@ -617,18 +618,64 @@ void Foam::sphSolver::setInitialVelocity(sphParticles& fluid) const
 }
 
 
-void Foam::sphSolver::makeSeeding(const volScalarField* alpha)
+void Foam::sphSolver::makeSeeding
+(
+    const volScalarField* alpha,
+    const dictionary* state
+)
 {
+    label emptyDir = -1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mesh_.solutionD()[d] == -1) emptyDir = d;
+    }
+    wallMotion_ = sphWallMotion::New
+    (
+        mesh_, sphWallPatches::select(mesh_), emptyDir
+    );
+
+    // How far the displaced walls go back: over the run as this start
+    // sees it, or as seeded at the start of a run being restarted (the
+    // same particles); said if a restart's longer run needs more
+    Map<scalar> drawnBack;
+    drawnBack_.clear();
+    if (wallMotion_)
+    {
+        const scalar t0 = min(firstTimeOfCase(), runTime_.value());
+        const scalar t1 = max(runTime_.endTime().value(), t0);
+        const Map<scalar> needed(wallMotion_->drawnBack(t0, t1));
+        const dictionary* seeded =
+            state ? state->findDict("wallsDrawnBack") : nullptr;
+        const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+        forAllConstIters(needed, iter)
+        {
+            const word& name = patches[iter.key()].name();
+            scalar back = iter.val();
+            if (seeded)
+            {
+                back = seeded->get<scalar>(name);
+                if (iter.val() > back + 1e-9)
+                {
+                    WarningInFunction
+                        << "Wall patch " << name << " goes back up to "
+                        << iter.val() << " m by endTime, farther than the "
+                        << back << " m the still walls were seeded to reach"
+                        << " under it (the endTime the run started with):"
+                        << " water may run out behind it. Start the run"
+                        << " anew to seed for the longer run" << endl;
+                }
+            }
+            drawnBack.insert(iter.key(), back);
+            drawnBack_.insert(name, back);
+        }
+    }
     seeding_.reset
     (
         new sphSeeding
         (
-            mesh_, search_, params_.dict(), params_.dx, nLayers_, alpha
+            mesh_, search_, params_.dict(), params_.dx, nLayers_, alpha,
+            drawnBack
         )
-    );
-    wallMotion_ = sphWallMotion::New
-    (
-        mesh_, seeding_->wallPatches, seeding_->emptyDir
     );
 }
 
@@ -642,7 +689,7 @@ void Foam::sphSolver::restart
 {
     const dictionary state(sphStateIO::readState(mesh_));
 
-    makeSeeding(nullptr);
+    makeSeeding(nullptr, &state);
 
     // This rank's part of the cloud: the first exchange hands each
     // particle to the rank that owns it now
@@ -974,6 +1021,15 @@ void Foam::sphSolver::write()
     state.add("nFluidInitial", nFluidInitial_);
     state.add("nLost", nLost_);
     state.add("nBoundary", nParticles(s.boundary));
+    if (drawnBack_.size())
+    {
+        dictionary back;
+        forAllConstIters(drawnBack_, iter)
+        {
+            back.add(iter.key(), iter.val());
+        }
+        state.add("wallsDrawnBack", back);
+    }
 
     sphStateIO::writeState(mesh_, state);
     const double foamSeconds = timer.elapsedTime();

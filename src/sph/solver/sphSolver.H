@@ -56,6 +56,10 @@ class sphSolver
         //- Who owns which particles (parallel runs only)
         autoPtr<sphDecomposition> decomposition_;
         autoPtr<sphWallMotion> wallMotion_;
+
+        //- How far each displaced wall patch goes back, as seeded (by
+        //  patch name: written in the state for a restart)
+        HashTable<scalar> drawnBack_;
         autoPtr<sphSystem> system_;
         autoPtr<sphSystemObject> registration_;
         meshSearch search_;
@@ -83,7 +87,6 @@ class sphSolver
 
         static autoPtr<IOdictionary> readTransport(const Time& runTime);
 
-        //- Fresh particles from the water of the start time
         //- The first time of the case, the one seeding starts from
         scalar firstTimeOfCase() const;
 
@@ -91,10 +94,17 @@ class sphSolver
         //  killed run left incomplete to the latest complete one
         void passOverIncompleteTime();
 
-        //- The seeding of the case (the water from alpha if given, else
-        //  the walls only) and the walls' motion
-        void makeSeeding(const volScalarField* alpha);
+        //- The walls' motion and the seeding of the case (the water from
+        //  alpha if given, else the walls only). The still walls reach
+        //  under the displaced walls as far as these go back by the case's
+        //  endTime, or as the state of a run being restarted says.
+        void makeSeeding
+        (
+            const volScalarField* alpha,
+            const dictionary* state = nullptr
+        );
 
+        //- Fresh particles from the water of the start time
         void seed
         (
             sphParticles& fluid,
