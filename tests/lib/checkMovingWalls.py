@@ -32,6 +32,11 @@
         let water out under it). Says how far the water went behind the
         paddle's place at rest (x < 0). One line.
 
+    checkMovingWalls.py absorber NAME SPHCASE PATCH MAX
+        An absorbing wall (uniform/sphState, absorbingWalls/PATCH): at every
+        time written after the first its displacement X is there and
+        |X| <= MAX metres (still water must not make it drift). One line.
+
     checkMovingWalls.py comoving NAME SPHCASE VX VY VZ H TOL
         A tank moving at the uniform velocity V with water that starts at
         V: at every time after the first the water's velocity relative to
@@ -40,6 +45,7 @@
 """
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -213,6 +219,24 @@ def above(name, sph, axis, at):
              max(0.0, -back)))
 
 
+def absorber(name, sph, patch, largest):
+    times = written_times(sph)[1:]
+    moves = []
+    for t in times:
+        text = open(os.path.join(sph, t, "uniform", "sphState")).read()
+        m = re.search(r"absorbingWalls\s*\{\s*%s\s*\{[^}]*?\bX\s+(\S+);"
+                      % re.escape(patch), text)
+        if not m:
+            print("FAIL %s: no absorbingWalls/%s in the state at %s"
+                  % (name, patch, t))
+            return
+        moves.append(abs(float(m.group(1))))
+    ok = len(moves) > 0 and max(moves) <= largest
+    print("%s %s (%d times, largest |X| %.3g m, at most %g)"
+          % ("PASS" if ok else "FAIL", name, len(moves),
+             max(moves) if moves else float("nan"), largest))
+
+
 def comoving(name, sph, v, H, tol):
     times = written_times(sph)
     v = np.array(v)
@@ -249,6 +273,8 @@ if __name__ == "__main__":
                   float(sys.argv[6]), float(sys.argv[7]))
     elif mode == "above":
         above(name, sys.argv[3], int(sys.argv[4]), float(sys.argv[5]))
+    elif mode == "absorber":
+        absorber(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
     elif mode == "comoving":
         comoving(name, sys.argv[3], [float(x) for x in sys.argv[4:7]],
                  float(sys.argv[7]), float(sys.argv[8]))

@@ -20,15 +20,17 @@
 #   move as moveDynamicMesh moves the paddle's points (its waveMaker
 #   condition in 0/pointDisplacement), to 1e-12 m; the floor's layers
 #   reach under the paddle drawn back and no particle goes below it; mass
-#   exact; 1 and 2 threads, a run killed after 0.5 s and restarted, 2 and
-#   3 ranks give the same particles. OpenFOAM's waveMakerFlap (0.5 s):
+#   exact; its far wall absorbs the waves and stays within dx/4 of its
+#   place in the still water of the first second; 1 and 2 threads, a run
+#   killed after 0.5 s and restarted, 2 and 3 ranks give the same
+#   particles (the absorber's state in them). OpenFOAM's waveMakerFlap (0.5 s):
 #   the flap's particles move as moveDynamicMesh moves its points (by
 #   their height), to 1e-12 m.
 # - Bad input: a motion solver sphFoam cannot follow, a displacement
 #   solver without 0/pointDisplacement, a cellZone the mesh has not, an
 #   unknown motion function.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 34
+plan 36
 
 foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
 
@@ -254,6 +256,14 @@ else
 fi
 runChecker "waveMakerPiston: inside" "$testLib/checkMovingWalls.py" above \
     "waveMakerPiston: no fluid particle below the floor" "$piston" 2 0
+# The flume's far wall absorbs the waves (waveVelocity with
+# shallowWaterAbsorption): in the still water it sees in the first second
+# it stays within dx/4 of its place
+checkLog "waveMakerPiston: the far wall absorbs the waves" \
+    "^Wall patch rightwall absorbs the waves" "$piston/log.sphFoam"
+runChecker "waveMakerPiston: absorber" "$testLib/checkMovingWalls.py" \
+    absorber "waveMakerPiston: the absorbing wall does not drift in still water" \
+    "$piston" rightwall 0.005
 # The laws with a displaced wall: 2 threads, a run killed in the middle of
 # the paddle's stroke and restarted, 2 and 3 ranks (the flume split along
 # it)

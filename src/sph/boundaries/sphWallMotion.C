@@ -11,6 +11,8 @@
 #include "IOdictionary.H"
 #include "valuePointPatchField.H"
 #include "ListListOps.H"
+#include "sphWallPatches.H"
+#include "volFields.H"
 
 namespace
 {
@@ -367,7 +369,9 @@ Foam::scalar Foam::sphWallMotion::place
     {
         const label m = patchMotion(B.patch[i]);
         const label f = displaced ? followerOf_.lookup(B.id[i], -1) : -1;
-        if (m < 0 && f < 0)
+        const label a =
+            B.patch[i] < absorberOf_.size() ? absorberOf_[B.patch[i]] : -1;
+        if (m < 0 && f < 0 && a < 0)
         {
             continue;
         }
@@ -382,11 +386,18 @@ Foam::scalar Foam::sphWallMotion::place
             r = T[m].transformPoint(r0);
             w = T[m].transformPoint(w);
         }
-        else
+        else if (f >= 0)
         {
             u = (dAfter[f] - dBefore[f])/(2*deltaT);
             r = r0 + d[f];
             w += d[f];
+        }
+        else
+        {
+            const absorber& A = absorbers_[a];
+            u = A.U*A.normal;
+            r = r0 + A.at(t)*A.normal;
+            w += A.at(t)*A.normal;
         }
         // A 2D case's particles stay in their plane
         if (e >= 0)
@@ -438,6 +449,10 @@ Foam::List<Foam::septernion> Foam::sphWallMotion::inverseFrames
         }
         frames.append(septernion(largest));
     }
+    for (const absorber& a : absorbers_)
+    {
+        frames.append(septernion(a.at(t)*a.normal));
+    }
     return List<septernion>(std::move(frames));
 }
 
@@ -471,6 +486,10 @@ Foam::boundBox Foam::sphWallMotion::sweep
                 largest = max(largest, max(mag(ends.first()), mag(ends.second())));
             }
         }
+    }
+    for (const absorber& a : absorbers_)
+    {
+        largest = max(largest, a.depthAlpha);
     }
     swept.min() -= vector::uniform(largest);
     swept.max() += vector::uniform(largest);
@@ -511,6 +530,12 @@ Foam::Map<Foam::scalar> Foam::sphWallMotion::drawnBack
     {
         result.insert(displacedPatches_[patch], back[patch]);
     }
+    // An absorbing wall goes out by at most the still depth (else the run
+    // stops: absorb)
+    for (const absorber& a : absorbers_)
+    {
+        result.insert(a.patch, a.depthAlpha);
+    }
     return result;
 }
 
@@ -536,6 +561,10 @@ Foam::scalar Foam::sphWallMotion::largestMove
         {
             largest = max(largest, max(mag(ends.first()), mag(ends.second())));
         }
+    }
+    for (const absorber& a : absorbers_)
+    {
+        largest = max(largest, mag(a.at(t)));
     }
     return largest;
 }
@@ -607,12 +636,32 @@ void Foam::sphWallMotion::readDisplacement
     const wordList sliding({"zeroGradient", "slip", "fixedNormalSlip"});
     DynamicList<label> moving;
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const boolList absorbingPatches(sphWallPatches::absorbing(mesh));
+    absorberOf_.setSize(patches.size(), -1);
     forAll(patches, patchi)
     {
         const pointPatchVectorField& pf =
             displacement_->boundaryField()[patchi];
         const word& type = pf.type();
         const bool sets = isA<valuePointPatchField<vector>>(pf);
+        const bool still =
+            sliding.found(type)
+         || (
+                type == "fixedValue"
+             && returnReduce
+                (
+                    max(mag(static_cast<const vectorField&>
+                    (
+                        refCast<const valuePointPatchField<vector>>(pf)
+                    ))),
+                    maxOp<scalar>()
+                ) == 0
+            );
+        if (wallPatches[patchi] && absorbingPatches[patchi] && still)
+        {
+            addAbsorber(patchi, first);
+            continue;
+        }
         if (!wallPatches[patchi])
         {
             if (type == "waveMaker")
@@ -626,7 +675,7 @@ void Foam::sphWallMotion::readDisplacement
             }
             continue;
         }
-        if (sliding.found(type))
+        if (still)
         {
             continue;
         }
@@ -638,21 +687,6 @@ void Foam::sphWallMotion::readDisplacement
                 << " moves walls whose condition sets their points (waveMaker,"
                 << " uniformFixedValue, fixedValue, ...) and keeps still those"
                 << " that slide " << sliding << exit(FatalIOError);
-        }
-        if
-        (
-            type == "fixedValue"
-         && returnReduce
-            (
-                max(mag(static_cast<const vectorField&>
-                (
-                    refCast<const valuePointPatchField<vector>>(pf)
-                ))),
-                maxOp<scalar>()
-            ) == 0
-        )
-        {
-            continue;
         }
         if (emptyDir_ < 0)
         {
@@ -667,6 +701,202 @@ void Foam::sphWallMotion::readDisplacement
     }
     displacedPatches_.transfer(moving);
     collectSegments();
+}
+
+
+void Foam::sphWallMotion::addAbsorber
+(
+    const label patchi,
+    const word& firstTime
+)
+{
+    const polyPatch& pp = restMesh_->boundaryMesh()[patchi];
+    if (emptyDir_ < 0)
+    {
+        FatalErrorInFunction
+            << "Wall patch " << pp.name() << " absorbs the waves (waveVelocity"
+            << " with an absorbing model in constant/waveProperties):"
+            << " sphFoam's absorbing walls are for 2D cases so far"
+            << exit(FatalError);
+    }
+    // Its plane and extent, over every rank's faces
+    vector area(sum(pp.faceAreas()));
+    reduce(area, sumOp<vector>());
+    const vector n(normalised(area));
+    const vector up(-normalised(restG_->value()));
+    scalar plane = -GREAT, lo = GREAT, hi = -GREAT;
+    for (const point& x : pp.localPoints())
+    {
+        plane = max(plane, n & x);
+        lo = min(lo, up & x);
+        hi = max(hi, up & x);
+    }
+    reduce(plane, maxOp<scalar>());
+    reduce(lo, minOp<scalar>());
+    reduce(hi, maxOp<scalar>());
+
+    // The still depth at it, as OpenFOAM's wave models take the level: the
+    // wetted share of the patch (alpha of its cells) times its height
+    const word alphaName
+    (
+        IOdictionary
+        (
+            IOobject
+            (
+                "waveProperties", time_.constant(), *restMesh_,
+                IOobject::MUST_READ, IOobject::NO_WRITE, false
+            )
+        ).subDict(pp.name()).getOrDefault<word>("alpha", "alpha.water")
+    );
+    const volScalarField alpha
+    (
+        IOobject
+        (
+            alphaName, firstTime, *restMesh_, IOobject::MUST_READ,
+            IOobject::NO_WRITE, false
+        ),
+        *restMesh_
+    );
+    const scalarField alphaC
+    (
+        alpha.boundaryField()[patchi].patchInternalField()
+    );
+    const scalarField magSf(mag(pp.faceAreas()));
+    scalar wetted = sum(magSf*alphaC), total = sum(magSf);
+    reduce(wetted, sumOp<scalar>());
+    reduce(total, sumOp<scalar>());
+
+    absorber a;
+    a.patch = patchi;
+    a.normal = n;
+    a.plane = plane;
+    a.depthAlpha = total > 0 ? (hi - lo)*wetted/total : 0;
+    a.depth0 = -1;
+    a.X = 0;
+    a.U = 0;
+    a.tRef = time_.value();
+    absorberOf_[patchi] = absorbers_.size();
+    absorbers_.append(a);
+}
+
+
+void Foam::sphWallMotion::absorb
+(
+    const sphParticles& fluid,
+    const vector& g,
+    const scalar dx,
+    const scalar t
+)
+{
+    // The level at 4 dx in front of the wall: the particles' volumes
+    // weighted by a bump phi(s) = 15/(16 b) (1 - ((s - 4 dx)/b)^2)^2 of
+    // their distance s from it, b = 3 dx (its integral 1: the column's
+    // height, as an integral of the water fraction along a vertical line
+    // there would give it). Smooth, so that particles passing do not jump
+    // it, and off the wall, so that the gap the wall keeps between itself
+    // and the water does not change it.
+    const scalar s0 = 4*dx;
+    const scalar b = 3*dx;
+    for (absorber& a : absorbers_)
+    {
+        const scalar X = a.at(t);
+        const scalar face = a.plane + X;
+        DynamicList<label> ids;
+        DynamicList<scalar> shares;
+        forAll(fluid.r, i)
+        {
+            if (fluid.halo.size() && fluid.halo[i]) continue;
+            const scalar q = (face - (a.normal & fluid.r[i]) - s0)/b;
+            if (mag(q) < 1)
+            {
+                ids.append(fluid.id[i]);
+                shares.append
+                (
+                    15/(16*b)*sqr(1 - sqr(q))*fluid.m[i]/fluid.rho[i]
+                );
+            }
+        }
+        // Every rank's, summed in the order of the ids
+        List<labelList> allIds(Pstream::nProcs());
+        List<scalarList> allShares(Pstream::nProcs());
+        allIds[Pstream::myProcNo()] = ids;
+        allShares[Pstream::myProcNo()] = shares;
+        Pstream::gatherList(allIds);
+        Pstream::scatterList(allIds);
+        Pstream::gatherList(allShares);
+        Pstream::scatterList(allShares);
+        const labelList idList
+        (
+            ListListOps::combine<labelList>(allIds, accessOp<labelList>())
+        );
+        const scalarList shareList
+        (
+            ListListOps::combine<scalarList>(allShares, accessOp<scalarList>())
+        );
+        scalar level = 0;
+        for (const label k : sortedOrder(idList))
+        {
+            level += shareList[k];
+        }
+
+        if (a.depth0 < 0)
+        {
+            a.depth0 = level;
+        }
+        a.X = X;
+        a.tRef = t;
+        // Outward where the water stands above its still depth
+        a.U = level > 0 ? (level - a.depth0)*std::sqrt(mag(g)/level) : 0;
+
+        if (mag(X) > a.depthAlpha)
+        {
+            FatalErrorInFunction
+                << "The absorbing wall " << patchNames_[a.patch] << " has"
+                << " moved " << X << " m along its normal at time " << t
+                << ", beyond the " << a.depthAlpha << " m the floor was"
+                << " seeded to reach behind it (the still depth there): the"
+                << " waves it takes up are too high for it"
+                << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::sphWallMotion::writeState(dictionary& state) const
+{
+    if (absorbers_.empty())
+    {
+        return;
+    }
+    dictionary walls;
+    for (const absorber& a : absorbers_)
+    {
+        dictionary d;
+        d.add("depth0", a.depth0);
+        d.add("X", a.X);
+        d.add("U", a.U);
+        d.add("time", a.tRef);
+        walls.add(patchNames_[a.patch], d);
+    }
+    state.add("absorbingWalls", walls);
+}
+
+
+void Foam::sphWallMotion::readState(const dictionary& state)
+{
+    if (absorbers_.empty())
+    {
+        return;
+    }
+    const dictionary& walls = state.subDict("absorbingWalls");
+    for (absorber& a : absorbers_)
+    {
+        const dictionary& d = walls.subDict(patchNames_[a.patch]);
+        a.depth0 = d.get<scalar>("depth0");
+        a.X = d.get<scalar>("X");
+        a.U = d.get<scalar>("U");
+        a.tRef = d.get<scalar>("time");
+    }
 }
 
 
@@ -807,6 +1037,14 @@ Foam::vectorField Foam::sphWallMotion::followerDisplacement
 
 void Foam::sphWallMotion::report(Ostream& os) const
 {
+    for (const absorber& a : absorbers_)
+    {
+        os  << "Wall patch " << patchNames_[a.patch] << " absorbs the waves"
+            << " (waveVelocity, shallowWaterAbsorption): it moves along its"
+            << " normal at (level - still level) sqrt(g/level), the level in"
+            << " front of it from the particles (still depth "
+            << a.depthAlpha << " m by alpha)" << nl;
+    }
     for (const label patchi : displacedPatches_)
     {
         os  << "Wall patch " << patchNames_[patchi] << " moves as its "

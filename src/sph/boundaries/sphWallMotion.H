@@ -117,6 +117,34 @@ class sphWallMotion
         mutable scalar endsTime_;
         mutable List<List<Pair<vector>>> ends_;
 
+    // Absorbing walls
+
+        //- A wall patch with waveVelocity and shallowWaterAbsorption (in
+        //  constant/waveProperties) whose points stand still in
+        //  pointDisplacement: it moves along its outward normal at the
+        //  speed that lets the waves out by shallow-water theory, as
+        //  OpenFOAM's condition corrects the velocity of its faces
+        struct absorber
+        {
+            label patch;
+            //- Outward unit normal, and normal . x of its face at rest
+            vector normal;
+            scalar plane;
+            //- The still depth at it (the case's alpha: the reach of the
+            //  floor seeded behind it) and as the particles first give it
+            scalar depthAlpha;
+            scalar depth0;
+            //- Its displacement along the normal at time tRef, and speed
+            scalar X;
+            scalar U;
+            scalar tRef;
+
+            scalar at(const scalar t) const { return X + U*(t - tRef); }
+        };
+        List<absorber> absorbers_;
+        //- The absorber of each patch, -1 if none
+        labelList absorberOf_;
+
     // Private Member Functions
 
         //- Read the motion functions of dynamicMeshDict; the cells each
@@ -147,6 +175,12 @@ class sphWallMotion
 
         //- The segments of the displaced patches (every rank's)
         void collectSegments();
+
+        //- Whether wall patch patchi absorbs the waves (see absorber)
+        bool absorbing(const label patchi, const word& firstTime) const;
+
+        //- Set up an absorber on patch patchi of the mesh at rest
+        void addAbsorber(const label patchi, const word& firstTime);
 
         //- The displacement of both ends of every segment of each
         //  displaced patch at time t (every rank's, in rank order); the
@@ -193,8 +227,24 @@ public:
         //- Whether any wall moves
         bool moves() const
         {
-            return functions_.size() || displacedPatches_.size();
+            return
+                functions_.size() || displacedPatches_.size()
+             || absorbers_.size();
         }
+
+        //- Whether a wall absorbs the waves
+        bool absorbs() const { return absorbers_.size(); }
+
+        //- The water level in front of each absorbing wall, from the fluid
+        //  particles at time t (the walls placed there; every rank's, in
+        //  the order of their ids, so any number of ranks and threads
+        //  gives the same sum); their speed from t until the next call
+        void absorb(const sphParticles& fluid, const vector& g,
+            const scalar dx, const scalar t);
+
+        //- The absorbers' state, for an exact restart
+        void writeState(dictionary& state) const;
+        void readState(const dictionary& state);
 
         //- Whether one motion moves the whole mesh
         bool wholeMesh() const { return wholeMesh_; }

@@ -117,3 +117,20 @@ Foam::boolList Foam::sphWallPatches::select(const polyMesh& mesh)
     }
     return wall;
 }
+
+
+Foam::boolList Foam::sphWallPatches::absorbing(const polyMesh& mesh)
+{
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    boolList result(patches.size(), false);
+    const dictionary U(firstVelocity(mesh));
+    forAll(patches, patchi)
+    {
+        const dictionary* d = U.findDict(patches[patchi].name(), keyType::REGEX);
+        result[patchi] =
+            d
+         && d->getOrDefault<word>("type", word::null) == "waveVelocity"
+         && absorbs(mesh, patches[patchi].name());
+    }
+    return result;
+}

@@ -39,6 +39,10 @@ extern const wordList wallConditions;
 //- A flag per patch of the mesh (the same on every rank)
 boolList select(const polyMesh& mesh);
 
+//- The patches that take up the waves for interFoam: waveVelocity on U
+//  with an absorbing model in constant/waveProperties (walls to select)
+boolList absorbing(const polyMesh& mesh);
+
 } // End namespace sphWallPatches
 } // End namespace Foam
 

@@ -690,6 +690,10 @@ void Foam::sphSolver::restart
     const dictionary state(sphStateIO::readState(mesh_));
 
     makeSeeding(nullptr, &state);
+    if (wallMotion_)
+    {
+        wallMotion_->readState(state);
+    }
 
     // This rank's part of the cloud: the first exchange hands each
     // particle to the rank that owns it now
@@ -1021,6 +1025,10 @@ void Foam::sphSolver::write()
     state.add("nFluidInitial", nFluidInitial_);
     state.add("nLost", nLost_);
     state.add("nBoundary", nParticles(s.boundary));
+    if (wallMotion_)
+    {
+        wallMotion_->writeState(state);
+    }
     if (drawnBack_.size())
     {
         dictionary back;
@@ -1083,6 +1091,13 @@ void Foam::sphSolver::run(const label maxSteps)
         if (params_.models.filter.due(step_))
         {
             s.filterDensity();
+        }
+        if (wallMotion_ && wallMotion_->absorbs())
+        {
+            // The absorbing walls' speed over this step, from the water
+            // in front of them now
+            wallMotion_->absorb(s.fluid, s.g, params_.dx, s.wallTime);
+            s.placeWalls(s.wallTime);
         }
         s.computeRates(rates_);
 
