@@ -93,6 +93,35 @@ killedRestart()
         || { fail "$1" "second part: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
 }
 
+# sameOnRanks NAME MAKECASE PREFIX SERIAL TIME SPLIT: the case MAKECASE
+# PREFIX<n> run on n = 2 and 3 ranks (simple, n for N in SPLIT) writes the
+# particles of the serial run SERIAL at TIME, bit for bit
+sameOnRanks()
+{
+    local name="$1" make="$2" prefix="$3" serial="$4" time="$5" n par
+    for n in 2 3
+    do
+        par="$("$make" "$prefix$n")" || return 1
+        cat > "$par/system/decomposeParDict" <<EOF2
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $n;
+method          simple;
+coeffs          { n ${6//N/$n}; order xyz; }
+EOF2
+        decomposePar -case "$par" -force > "$par/log.decomposePar" 2>&1
+        if OMP_NUM_THREADS=1 runParallel "$par" "$n" \
+            && grep -qw "^End" "$par/log.sphFoam"
+        then
+            runChecker "$name: $n ranks" "$testLib/checkSameParticles.py" \
+                "$name: $n ranks give the serial run's particles at $time s" \
+                "$serial" "$par" "$time"
+        else
+            fail "$name: $n ranks give the serial run's particles" \
+                "$(grep -A4 "FATAL" "$par/log.sphFoam" | head -n 6)"
+        fi
+    done
+}
+
 # --- OpenFOAM's sloshingTank2D
 one="$(sloshingCase threads1)" || exit 1
 two="$(sloshingCase threads2)" || exit 1
@@ -148,27 +177,7 @@ fi
 
 # In parallel: 2 and 3 ranks (the tank moving across the split along y)
 # write the serial run's particles, bit for bit
-for n in 2 3
-do
-    par="$(sloshingCase "ranks$n")" || exit 1
-    cat > "$par/system/decomposeParDict" <<EOF2
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains $n;
-method          simple;
-coeffs          { n (1 $n 1); order xyz; }
-EOF2
-    decomposePar -case "$par" -force > "$par/log.decomposePar" 2>&1
-    if OMP_NUM_THREADS=1 runParallel "$par" "$n" \
-        && grep -qw "^End" "$par/log.sphFoam"
-    then
-        runChecker "sloshingTank2D: $n ranks" "$testLib/checkSameParticles.py" \
-            "sloshingTank2D: $n ranks give the serial run's particles at 4 s" \
-            "$one" "$par" 4
-    else
-        fail "sloshingTank2D: $n ranks give the serial run's particles" \
-            "$(grep -A4 "FATAL" "$par/log.sphFoam" | head -n 6)"
-    fi
-done
+sameOnRanks "sloshingTank2D" sloshingCase ranks "$one" 4 "(1 N 1)"
 
 # --- Galilean invariance: a tank and its water moving at 0.5 m/s
 comovingCase()
@@ -220,6 +229,23 @@ runChecker "moving tank, symplectic, mdbc" "$testLib/checkMovingWalls.py" \
 # a wall
 # pistonCase NAME [CASE]: OpenFOAM's waveMakerPiston (or another of its
 # waves tutorials), 1 s at dx = 2 cm, meshed and set; prints its directory
+# wavesMovedMesh CASE NAME: a copy of a waves case run through OpenFOAM's
+# moveDynamicMesh (its wave models loaded); prints its directory
+wavesMovedMesh()
+{
+    local c="$testRunDir/movingWalls_$2"
+    rm -rf "$c"
+    cp -r "$1" "$c"
+    rm -rf "$c"/[1-9]* "$c"/0.[0-9]*
+    setEntry "$c" system/controlDict writePrecision 17
+    setEntry "$c" system/controlDict libs "(waveModels)"
+    # (the patch's points are set by its condition at each time: large
+    # steps of the mesh's own solver put them where small ones do)
+    setEntry "$c" system/controlDict deltaT 0.05
+    (cd "$c" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+    echo "$c"
+}
+
 pistonCase()
 {
     local c="$testRunDir/movingWalls_$1"
@@ -279,37 +305,8 @@ then
 else
     fail "waveMakerPiston: killed after 0.5 s and restarted, equals the uninterrupted run" "run failed"
 fi
-for n in 2 3
-do
-    par="$(pistonCase "waveMakerPistonRanks$n")" || exit 1
-    cat > "$par/system/decomposeParDict" <<EOF2
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains $n;
-method          simple;
-coeffs          { n ($n 1 1); order xyz; }
-EOF2
-    decomposePar -case "$par" -force > "$par/log.decomposePar" 2>&1
-    if OMP_NUM_THREADS=1 runParallel "$par" "$n" \
-        && grep -qw "^End" "$par/log.sphFoam"
-    then
-        runChecker "waveMakerPiston: $n ranks" "$testLib/checkSameParticles.py" \
-            "waveMakerPiston: $n ranks give the serial run's particles at 1 s" \
-            "$piston" "$par" 1
-    else
-        fail "waveMakerPiston: $n ranks give the serial run's particles" \
-            "$(grep -A4 "FATAL" "$par/log.sphFoam" | head -n 6)"
-    fi
-done
-pistonMesh="$testRunDir/movingWalls_waveMakerPistonMesh"
-rm -rf "$pistonMesh"
-cp -r "$piston" "$pistonMesh"
-rm -rf "$pistonMesh"/[1-9]* "$pistonMesh"/0.[0-9]*
-setEntry "$pistonMesh" system/controlDict writePrecision 17
-setEntry "$pistonMesh" system/controlDict libs "(waveModels)"
-# (the patch's points are set by its condition at each time: large
-# steps of the mesh's own solver put them where small ones do)
-setEntry "$pistonMesh" system/controlDict deltaT 0.05
-(cd "$pistonMesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+sameOnRanks "waveMakerPiston" pistonCase waveMakerPistonRanks "$piston" 1 "(N 1 1)"
+pistonMesh="$(wavesMovedMesh "$piston" waveMakerPistonMesh)"
 runChecker "waveMakerPiston: paddle" "$testLib/checkMovingWalls.py" \
     displaced "waveMakerPiston: paddle particles moved as moveDynamicMesh moves the paddle" \
     "$piston" "$pistonMesh" 0 0 1e-12
@@ -325,16 +322,7 @@ then
 else
     fail "waveMakerFlap runs" "$(grep -A4 "FATAL" "$flap/log.sphFoam" | head -n 6)"
 fi
-flapMesh="$testRunDir/movingWalls_waveMakerFlapMesh"
-rm -rf "$flapMesh"
-cp -r "$flap" "$flapMesh"
-rm -rf "$flapMesh"/[1-9]* "$flapMesh"/0.[0-9]*
-setEntry "$flapMesh" system/controlDict writePrecision 17
-setEntry "$flapMesh" system/controlDict libs "(waveModels)"
-# (the patch's points are set by its condition at each time: large
-# steps of the mesh's own solver put them where small ones do)
-setEntry "$flapMesh" system/controlDict deltaT 0.05
-(cd "$flapMesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+flapMesh="$(wavesMovedMesh "$flap" waveMakerFlapMesh)"
 runChecker "waveMakerFlap: flap" "$testLib/checkMovingWalls.py" \
     displaced "waveMakerFlap: flap particles moved as moveDynamicMesh moves the flap" \
     "$flap" "$flapMesh" 0 0 1e-12
