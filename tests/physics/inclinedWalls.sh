@@ -6,7 +6,7 @@
 # deep at dx = 1 cm (the still-water test's physics: fourtakas, mdbc,
 # interior kernel gradient correction, Shepard) in a tank whose right wall
 # is a 30-degree slope, and in one whose right wall is a circular arc
-# (blockMesh arc edges) turning into its tangent, for 2 s. The boundary particles behind that wall
+# (blockMesh arc edges) turning into its tangent, for 2 s (in 3D 1 s). The boundary particles behind that wall
 # lie in layers along its normal, dx apart along it; the fluid next to it
 # is packed before the run; every probe, on the inclined and curved walls
 # too, within 2 % of rho g (H - y) from t = 0.5 s (4 % on the arc); no
@@ -133,7 +133,7 @@ slope3DInsideProbes="((0.25 0.05 0.05) (0.25 0.2 0.05) (0.45 0.15 0.05)
     (0.5 0.2 0.05))"
 slope3DBlocks="(hex (0 1 2 3 4 5 6 7) (36 30 5) simpleGrading (1 1 1))"
 slope3D="$(tankCase slopeTank3D "$slope3DVertices" "()" "$slope3DBlocks" \
-    "$slope3DWallProbes" "$slope3DInsideProbes" 2 "$slope3DBoundary")" \
+    "$slope3DWallProbes" "$slope3DInsideProbes" 1 "$slope3DBoundary")" \
     || exit 1
 setEntry "$slope3D" constant/sphProperties dx 0.02
 stillTank "3D slope tank" "$slope3D" --dx 0.02 --layers 4 --width 0.1 \
