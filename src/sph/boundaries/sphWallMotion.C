@@ -17,6 +17,19 @@
 namespace
 {
 
+//- Every rank's list, one after the other in rank order, on every rank
+template<class T>
+Foam::List<T> fromEveryRank(const Foam::UList<T>& mine)
+{
+    using namespace Foam;
+    List<List<T>> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = mine;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    return ListListOps::combine<List<T>>(all, accessOp<List<T>>());
+}
+
+
 //- The dynamicMeshDict of the case, if it has one
 Foam::IOobject dynamicMeshDictIO(const Foam::fvMesh& mesh)
 {
@@ -817,22 +830,8 @@ void Foam::sphWallMotion::absorb
             }
         }
         // Every rank's, summed in the order of the ids
-        List<labelList> allIds(Pstream::nProcs());
-        List<scalarList> allShares(Pstream::nProcs());
-        allIds[Pstream::myProcNo()] = ids;
-        allShares[Pstream::myProcNo()] = shares;
-        Pstream::gatherList(allIds);
-        Pstream::scatterList(allIds);
-        Pstream::gatherList(allShares);
-        Pstream::scatterList(allShares);
-        const labelList idList
-        (
-            ListListOps::combine<labelList>(allIds, accessOp<labelList>())
-        );
-        const scalarList shareList
-        (
-            ListListOps::combine<scalarList>(allShares, accessOp<scalarList>())
-        );
+        const labelList idList(fromEveryRank<label>(ids));
+        const scalarList shareList(fromEveryRank<scalar>(shares));
         scalar level = 0;
         for (const label k : sortedOrder(idList))
         {
@@ -935,34 +934,16 @@ void Foam::sphWallMotion::collectSegments()
         segmentPoints_[k].transfer(mine);
 
         // Every rank's segments, in rank order
-        List<pointField> starts(Pstream::nProcs()), ends(Pstream::nProcs());
-        pointField& s = starts[Pstream::myProcNo()];
-        pointField& e = ends[Pstream::myProcNo()];
-        s.setSize(segmentPoints_[k].size());
-        e.setSize(segmentPoints_[k].size());
+        pointField s(segmentPoints_[k].size());
+        pointField e(segmentPoints_[k].size());
         forAll(segmentPoints_[k], seg)
         {
             s[seg] = local[segmentPoints_[k][seg].first()];
             e[seg] = local[segmentPoints_[k][seg].second()];
         }
-        Pstream::gatherList(starts);
-        Pstream::scatterList(starts);
-        Pstream::gatherList(ends);
-        Pstream::scatterList(ends);
-        segmentStart_[k] =
-            ListListOps::combine<pointField>(starts, accessOp<pointField>());
-        segmentEnd_[k] =
-            ListListOps::combine<pointField>(ends, accessOp<pointField>());
-
-        List<vectorField> allNormals(Pstream::nProcs());
-        allNormals[Pstream::myProcNo()] = normals;
-        Pstream::gatherList(allNormals);
-        Pstream::scatterList(allNormals);
-        segmentNormal_[k] =
-            ListListOps::combine<vectorField>
-            (
-                allNormals, accessOp<vectorField>()
-            );
+        segmentStart_[k] = fromEveryRank<point>(s);
+        segmentEnd_[k] = fromEveryRank<point>(e);
+        segmentNormal_[k] = fromEveryRank<vector>(normals);
     }
 }
 
@@ -991,9 +972,7 @@ Foam::sphWallMotion::segmentEnds(const scalar t) const
         // Clears the condition's updated flag for the next time
         pf.evaluate();
 
-        List<List<Pair<vector>>> all(Pstream::nProcs());
-        List<Pair<vector>>& mine = all[Pstream::myProcNo()];
-        mine.setSize(segmentPoints_[k].size());
+        List<Pair<vector>> mine(segmentPoints_[k].size());
         forAll(mine, seg)
         {
             mine[seg] = Pair<vector>
@@ -1002,12 +981,7 @@ Foam::sphWallMotion::segmentEnds(const scalar t) const
                 values[segmentPoints_[k][seg].second()]
             );
         }
-        Pstream::gatherList(all);
-        Pstream::scatterList(all);
-        ends_[k] = ListListOps::combine<List<Pair<vector>>>
-        (
-            all, accessOp<List<Pair<vector>>>()
-        );
+        ends_[k] = fromEveryRank<Pair<vector>>(mine);
     }
     endsTime_ = t;
     return ends_;

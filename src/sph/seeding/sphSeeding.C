@@ -426,7 +426,6 @@ Foam::sphSeeding::sphSeeding
             treeDataFace(false, mesh, displacedFaces), overall, 8, 10, 3.0
         );
         const scalar reach2 = sqr(farthestBack + 1e-6*dx);
-        label nSwept = 0;
         forAll(inside, idx)
         {
             if (inside[idx] || displacedFaces.empty()) continue;
@@ -445,7 +444,6 @@ Foam::sphSeeding::sphSeeding
             )
             {
                 nearSwept[idx] = 1;
-                ++nSwept;
             }
         }
         if (Pstream::parRun())

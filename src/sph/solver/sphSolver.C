@@ -637,7 +637,6 @@ void Foam::sphSolver::makeSeeding
     // How far the displaced walls go back: over the run as this start
     // sees it, or as seeded at the start of a run being restarted (the
     // same particles); said if a restart's longer run needs more
-    Map<scalar> drawnBack;
     drawnBack_.clear();
     if (wallMotion_)
     {
@@ -665,8 +664,7 @@ void Foam::sphSolver::makeSeeding
                         << " anew to seed for the longer run" << endl;
                 }
             }
-            drawnBack.insert(iter.key(), back);
-            drawnBack_.insert(name, back);
+            drawnBack_.insert(iter.key(), back);
         }
     }
     seeding_.reset
@@ -674,7 +672,7 @@ void Foam::sphSolver::makeSeeding
         new sphSeeding
         (
             mesh_, search_, params_.dict(), params_.dx, nLayers_, alpha,
-            drawnBack
+            drawnBack_
         )
     );
 }
@@ -1034,7 +1032,7 @@ void Foam::sphSolver::write()
         dictionary back;
         forAllConstIters(drawnBack_, iter)
         {
-            back.add(iter.key(), iter.val());
+            back.add(mesh_.boundaryMesh()[iter.key()].name(), iter.val());
         }
         state.add("wallsDrawnBack", back);
     }

@@ -58,8 +58,8 @@ class sphSolver
         autoPtr<sphWallMotion> wallMotion_;
 
         //- How far each displaced wall patch goes back, as seeded (by
-        //  patch name: written in the state for a restart)
-        HashTable<scalar> drawnBack_;
+        //  patch index; written by name in the state for a restart)
+        Map<scalar> drawnBack_;
         autoPtr<sphSystem> system_;
         autoPtr<sphSystemObject> registration_;
         meshSearch search_;
