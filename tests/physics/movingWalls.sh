@@ -75,14 +75,9 @@ restartAt()
 # endTime stands: the still walls under a displaced one are seeded for it)
 killedRestart()
 {
-    local c="$2" pid
-    OMP_NUM_THREADS=2 sphFoam -case "$c" > "$c/log.sphFoam" 2>&1 &
-    pid=$!
-    waitForWrite "$c" "$3"
-    kill -9 $pid 2> /dev/null
-    wait $pid 2> /dev/null
-    mv "$c/log.sphFoam" "$c/log.sphFoam.first"
-    if grep -qw "^End" "$c/log.sphFoam.first"
+    local c="$2"
+    OMP_NUM_THREADS=2 killAfterWrite "$c" "$3"
+    if grep -qw "^End" "$c/log.sphFoam.killed"
     then
         fail "$1" "the run ended before it was killed"
         return 1

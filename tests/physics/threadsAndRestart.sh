@@ -108,12 +108,7 @@ runChecker "binary cloud" "$testLib/checkSameCloud.py" "$two" "$binaryRun" \
 # then restarted with startFrom latestTime: it continues from the last time
 # it wrote and ends as the uninterrupted run
 killed="$(makeCase killedRestart $endTime)" || exit 1
-sphFoam -case "$killed" > "$killed/log.sphFoam" 2>&1 &
-pid=$!
-waitForWrite "$killed" $halfTime
-kill -9 $pid 2> /dev/null
-wait $pid 2> /dev/null
-cp "$killed/log.sphFoam" "$killed/log.sphFoam.killed"
+killAfterWrite "$killed" $halfTime
 if grep -qw "^End" "$killed/log.sphFoam.killed"
 then
     fail "SIGKILL stops the run before its end" "the run finished first"
