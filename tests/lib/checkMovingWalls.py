@@ -47,6 +47,15 @@
         V: at every time after the first the water's velocity relative to
         the tank is below TOL sqrt(g H), and the boundary particles have
         moved by V t exactly (to 1e-9 m). One line each.
+
+    checkMovingWalls.py gauges NAME SPHCASE VX VY VZ X Y H TOL
+        Two sphInterfaceHeight gauges at (X, Y) in that tank, which sits on
+        y = 0 at the start with still water H deep, gravity along -y:
+        gaugeFixed (fixed in space) reads hB = H, hL = H - (Y - VY t) and
+        the surface at (X, VY t + H); gaugeMoving (fixedLocations false)
+        reads hB = H, hL = H - Y and the surface at (X + VX t, VY t + H);
+        each within TOL m at every line of its height.dat and position.dat.
+        One line each.
 """
 import math
 import os
@@ -283,6 +292,37 @@ def comoving(name, sph, v, H, tol):
           "%.3g m)" % ("PASS" if ok else "FAIL", name, moved))
 
 
+def gauge_table(sph, gauge, name):
+    path = os.path.join(sph, "postProcessing", gauge, "0", name)
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(v) for v in
+                         line.replace("(", " ").replace(")", " ").split()])
+    return np.array(rows)
+
+
+def gauges(name, sph, v, x, y, H, tol):
+    for gauge, fixed in (("gaugeFixed", True), ("gaugeMoving", False)):
+        height = gauge_table(sph, gauge, "height.dat")
+        position = gauge_table(sph, gauge, "position.dat")
+        t = height[:, 0]
+        hL = H - (y - v[1] * t) if fixed else H - y + 0 * t
+        surface = np.column_stack(
+            (x + (0 if fixed else v[0]) * t, v[1] * t + H))
+        worst = max(np.abs(height[:, 1] - H).max(),
+                    np.abs(height[:, 2] - hL).max(),
+                    np.abs(position[:, 1:3] - surface).max())
+        ok = worst <= tol and len(t) > 1 and t[-1] > 0
+        print("%s %s: %s (%s) reads the still depth where the tank is "
+              "(largest difference %.3g m, %d times to %g s)"
+              % ("PASS" if ok else "FAIL", name, gauge,
+                 "fixed in space" if fixed else "moving with the tank",
+                 worst, len(t), t[-1]))
+
+
 if __name__ == "__main__":
     mode, name = sys.argv[1], sys.argv[2]
     if mode == "rigid":
@@ -297,6 +337,10 @@ if __name__ == "__main__":
                   None if extra[1] == "-" else extra[1])
     elif mode == "above":
         above(name, sys.argv[3], int(sys.argv[4]), float(sys.argv[5]))
+    elif mode == "gauges":
+        gauges(name, sys.argv[3], [float(a) for a in sys.argv[4:7]],
+               float(sys.argv[7]), float(sys.argv[8]), float(sys.argv[9]),
+               float(sys.argv[10]))
     elif mode == "absorber":
         absorber(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
     elif mode == "comoving":

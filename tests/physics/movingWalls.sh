@@ -15,7 +15,10 @@
 # - Galilean invariance: the hydrostatic tank moving at 0.5 m/s
 #   (linearMotion) with its water started at that speed (0/U) stays at
 #   rest in the tank (relative speed below 2 % of sqrt(g H)), its wall
-#   particles moved by V t; the same with the symplectic scheme and mdbc.
+#   particles moved by V t; the same with the symplectic scheme and mdbc
+#   and the tank moving up and along, where two water gauges read the
+#   still depth where the tank is: one fixed in space, one moving with it
+#   (fixedLocations false).
 # - OpenFOAM's waveMakerPiston (dx = 2 cm, 1 s): the paddle's particles
 #   move as moveDynamicMesh moves the paddle's points (its waveMaker
 #   condition in 0/pointDisplacement), to 1e-12 m; the floor's layers
@@ -38,7 +41,7 @@
 #   unknown motion function, a waveMaker on a patch that is not a wall, a
 #   paddle displaced at the start.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 49
+plan 51
 
 foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
 
@@ -213,9 +216,31 @@ else
 fi
 runChecker "moving tank" "$testLib/checkMovingWalls.py" comoving \
     "moving tank" "$comoving" 0.5 0 0 0.3 0.02
+# The same with the symplectic scheme and mdbc, the tank moving up and
+# along at (0.2 0.1 0) m/s; two water gauges at (0.25 0.35): one fixed in
+# space (its line cut by the tank where it is), one moving with the tank
 comovingMdbc="$(comovingCase symplecticMdbc)" || exit 1
 setEntry "$comovingMdbc" constant/sphProperties timeScheme symplectic
 setEntry "$comovingMdbc" constant/sphProperties boundary mdbc
+setEntry "$comovingMdbc" constant/dynamicMeshDict velocity "(0.2 0.1 0)"
+setEntry "$comovingMdbc" 0/U internalField "uniform (0.2 0.1 0)"
+cat >> "$comovingMdbc/system/controlDict" <<'EOF'
+functions
+{
+    gaugeFixed
+    {
+        type            sphInterfaceHeight;
+        libs            ("libsphFunctionObjects.so");
+        locations       ((0.25 0.35 0.005));
+        writeControl    writeTime;
+    }
+    gaugeMoving
+    {
+        $gaugeFixed;
+        fixedLocations  false;
+    }
+}
+EOF
 if runSolver "$comovingMdbc"
 then
     pass "moving tank runs (symplectic, mdbc)"
@@ -223,7 +248,10 @@ else
     fail "moving tank runs (symplectic, mdbc)" "$(grep -A4 "FOAM FATAL" "$comovingMdbc/log.sphFoam" | head -n 6)"
 fi
 runChecker "moving tank, symplectic, mdbc" "$testLib/checkMovingWalls.py" \
-    comoving "moving tank (symplectic, mdbc)" "$comovingMdbc" 0.5 0 0 0.3 0.02
+    comoving "moving tank (symplectic, mdbc)" "$comovingMdbc" 0.2 0.1 0 0.3 0.02
+runChecker "water gauges in a moving tank" "$testLib/checkMovingWalls.py" \
+    gauges "water gauges in the moving tank" "$comovingMdbc" 0.2 0.1 0 \
+    0.25 0.35 0.3 0.01
 
 # --- OpenFOAM's waveMakerPiston: the paddle (a patch with
 # movingWallVelocity on U) moves as its waveMaker condition in

@@ -6,6 +6,7 @@
 
 #include "sphInterfaceHeight.H"
 #include "addToRunTimeSelectionTable.H"
+#include "sphWallMotion.H"
 
 namespace Foam
 {
@@ -46,4 +47,16 @@ Foam::scalar Foam::functionObjects::sphInterfaceHeight::waterFraction
         sphSampling::evaluates(*system_, x)
       ? sphSampling::interpolate(*system_, x).waterFraction
       : 0;
+}
+
+
+bool Foam::functionObjects::sphInterfaceHeight::tankMoves() const
+{
+    return system_->wallMotion && system_->wallMotion->wholeMesh();
+}
+
+
+Foam::septernion Foam::functionObjects::sphInterfaceHeight::tankFrame() const
+{
+    return system_->wallMotion->transformation(0, system_->wallTime);
 }

@@ -38,6 +38,8 @@ protected:
 
     virtual bool ready();
     virtual scalar waterFraction(const point& x) const;
+    virtual bool tankMoves() const;
+    virtual septernion tankFrame() const;
 
 public:
 

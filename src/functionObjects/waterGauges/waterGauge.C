@@ -19,6 +19,9 @@ Foam::functionObjects::waterGauge::waterGauge
     fvMeshFunctionObject(name, runTime, dict),
     nPoints_(1000),
     up_(0, 1, 0),
+    fixedLocations_(true),
+    restUp_(0, 1, 0),
+    warnedOutside_(false),
     search_(mesh_, polyMesh::FACE_PLANES)
 {
     read(dict);
@@ -36,6 +39,7 @@ bool Foam::functionObjects::waterGauge::read(const dictionary& dict)
             << "Entry 'nPoints' is " << nPoints_ << ": allowed is nPoints"
             << " >= 10" << exit(FatalIOError);
     }
+    fixedLocations_ = dict.getOrDefault<bool>("fixedLocations", true);
 
     const uniformDimensionedVectorField g
     (
@@ -57,43 +61,68 @@ bool Foam::functionObjects::waterGauge::read(const dictionary& dict)
     }
     up_ = -g.value()/mag(g.value());
 
-    makeLines();
+    makeLines(septernion::I, true);
     heightFile_.clear();
     positionFile_.clear();
     return true;
 }
 
 
-void Foam::functionObjects::waterGauge::makeLines()
+void Foam::functionObjects::waterGauge::makeLines
+(
+    const septernion& T,
+    const bool asRead
+)
 {
+    // As read, a gauge with no boundary below is an error; later, a gauge
+    // fixed in space that the moving tank has left reads no water
     const boundBox& bb = mesh_.bounds();
     const scalar big = 2*bb.mag();
     const scalar tiny = 1e-9*bb.mag();
+    restUp_ = fixedLocations_ ? T.r().invTransform(up_) : up_;
+    restLocations_.setSize(locations_.size());
     lower_.setSize(locations_.size());
     upper_.setSize(locations_.size());
 
     forAll(locations_, i)
     {
+        point L =
+            fixedLocations_ ? T.invTransformPoint(locations_[i]) : locations_[i];
         // 2D: on the middle plane, off the empty faces
-        point L = locations_[i];
         const Vector<label>& solD = mesh_.solutionD();
         for (direction d = 0; d < 3; ++d)
         {
             if (solD[d] == -1) L[d] = 0.5*(bb.min()[d] + bb.max()[d]);
         }
+        restLocations_[i] = L;
 
-        if (!firstBoundaryHit(L + tiny*up_, L - big*up_, lower_[i]))
+        if (!firstBoundaryHit(L + tiny*restUp_, L - big*restUp_, lower_[i]))
         {
-            FatalErrorInFunction
-                << type() << ' ' << name() << ": location " << locations_[i]
-                << " has no boundary below it along gravity"
-                << exit(FatalError);
+            if (asRead)
+            {
+                FatalErrorInFunction
+                    << type() << ' ' << name() << ": location "
+                    << locations_[i] << " has no boundary below it along"
+                    << " gravity" << exit(FatalError);
+            }
+            if (!warnedOutside_)
+            {
+                WarningInFunction
+                    << type() << ' ' << name() << ": location "
+                    << locations_[i] << " (fixed in space) is outside the"
+                    << " moving tank at time " << time_.timeName()
+                    << ": it reads no water while it is" << endl;
+                warnedOutside_ = true;
+            }
+            lower_[i] = L;
+            upper_[i] = L;
+            continue;
         }
         if
         (
             !firstBoundaryHit
             (
-                lower_[i] + tiny*up_, lower_[i] + big*up_, upper_[i]
+                lower_[i] + tiny*restUp_, lower_[i] + big*restUp_, upper_[i]
             )
         )
         {
@@ -187,6 +216,19 @@ bool Foam::functionObjects::waterGauge::write()
     height << time_.timeOutputValue();
     position << time_.timeOutputValue();
 
+    // The lines are in the frame of the mesh as read; a moving tank takes
+    // them where it is (and a gauge fixed in space is cut by it there)
+    const bool moving = tankMoves();
+    const septernion T(moving ? tankFrame() : septernion::I);
+    if (moving && fixedLocations_)
+    {
+        makeLines(T, false);
+    }
+    auto place = [&](const point& x)
+    {
+        return moving ? T.transformPoint(x) : x;
+    };
+
     // Every point's fraction from the one rank that has it (zero on the
     // others), then summed along each line in order: the same on any
     // number of ranks
@@ -197,25 +239,24 @@ bool Foam::functionObjects::waterGauge::write()
         for (label k = 0; k < nPoints_; ++k)
         {
             fraction[i*nPoints_ + k] =
-                waterFraction(lower_[i] + ((k + 0.5)/nPoints_)*line);
+                waterFraction(place(lower_[i] + ((k + 0.5)/nPoints_)*line));
         }
     }
     functionObjectTools::sumOverRanks(fraction);
 
     forAll(locations_, i)
     {
-        const vector line = upper_[i] - lower_[i];
-        const scalar length = mag(line);
+        const scalar length = mag(upper_[i] - lower_[i]);
         scalar hB = 0;
         for (label k = 0; k < nPoints_; ++k)
         {
             hB += fraction[i*nPoints_ + k];
         }
         hB *= length/nPoints_;
-        const scalar hL = hB - ((locations_[i] - lower_[i]) & up_);
+        const scalar hL = hB - ((restLocations_[i] - lower_[i]) & restUp_);
 
         height << tab << hB << tab << hL;
-        position << tab << (lower_[i] + hB*up_);
+        position << tab << place(lower_[i] + hB*restUp_);
     }
     height << endl;
     position << endl;

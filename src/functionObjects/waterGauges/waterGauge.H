@@ -14,6 +14,14 @@ Description
     location the height of the water above the boundary, hB, and above the
     location, hL) and position.dat (the points on the interface).
 
+    In a tank that moves as a whole (constant/dynamicMeshDict), the gauges
+    are fixed in space by default: each line runs along gravity through its
+    location, from the tank's boundary below to the one above at the tank's
+    place at that time. With fixedLocations false (the keyword of
+    OpenFOAM's probes) they move with the tank: the locations are where
+    they are at the start, and each line is fixed to the tank along the
+    tank's own up (gravity at the start), as a gauge mounted in it reads.
+
     Along the line through each location parallel to gravity, from the
     boundary below to the boundary above, the water fraction is integrated:
     hB = integral of the water fraction, so in broken, aerated water it is
@@ -26,6 +34,7 @@ Description
         type            sphInterfaceHeight;    // or interfaceHeight
         locations       ((0.3 0 0) (0.865 0 0));
         nPoints         1000;                  // samples along each line
+        fixedLocations  true;    // optional; false: move with the tank
         writeControl    timeStep;
         writeInterval   10;
     }
@@ -43,6 +52,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "meshSearch.H"
 #include "OFstream.H"
+#include "septernion.H"
 
 namespace Foam
 {
@@ -56,15 +66,24 @@ class waterGauge
     pointField locations_;
     label nPoints_;
     vector up_;
+    bool fixedLocations_;
 
-    //- Ends of each gauge line: the boundary below and above
+    //- The gauges in the frame of the mesh as read (the tank at rest):
+    //  each location, the ends of its line on the boundary below and
+    //  above, and the line's up
+    pointField restLocations_;
     pointField lower_;
     pointField upper_;
+    vector restUp_;
+    //- Whether a gauge fixed in space was outside the moving tank
+    bool warnedOutside_;
 
     autoPtr<OFstream> heightFile_;
     autoPtr<OFstream> positionFile_;
 
-    void makeLines();
+    //- The lines with the tank at frame T from the mesh as read (asRead:
+    //  the mesh's own place, where a gauge must be inside)
+    void makeLines(const septernion& T, const bool asRead);
 
     //- The first point of the segment on the boundary of the domain (over
     //  all ranks); false if it has none
@@ -85,6 +104,11 @@ protected:
         //- Water fraction at x; in parallel 0 on every rank but the one
         //  that has x
         virtual scalar waterFraction(const point& x) const = 0;
+
+        //- Whether the tank moves as a whole, and where the mesh as read
+        //  is now (the transformation from it); ready() is called first
+        virtual bool tankMoves() const { return false; }
+        virtual septernion tankFrame() const { return septernion::I; }
 
 public:
 
