@@ -5,11 +5,12 @@
 # The harness's own test: Alltest's counting (tests/lib/harness) run on a
 # tiny script, and on a real one, with checkers broken on purpose by
 # SPHFOAM_TEST_BREAK (set here only, in child runs): a checker that crashes
-# in the middle, a check that goes missing, a script that exits with an
-# error or plans nothing must each show up as a FAIL.
+# in the middle, a check that goes missing (also behind a check printed
+# twice), a script that exits with an error, plans nothing or hangs must
+# each show up as a FAIL.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
 . "$testLib/harness"
-plan 6
+plan 8
 
 fixture="$SPHFOAM_PROJECT_DIR/tests/harness/fixture/checks.sh"
 
@@ -18,6 +19,7 @@ counted()
 {
     (
         export SPHFOAM_TEST_BREAK="$1"
+        [ "$1" = hang ] && export SPHFOAM_TEST_TIMEOUT=3
         runTestScript "$2"
         echo "COUNTED $scriptPassed $scriptFailed"
     )
@@ -61,6 +63,10 @@ expectCount "harness: a checker crashing in the middle is a FAIL" \
     crash "$fixture" 2 1 "checker checker.py did not finish"
 expectCount "harness: a check gone missing is a FAIL" \
     skip "$fixture" 2 1 "printed 2 of the 3 checks it planned"
+expectCount "harness: a check printed twice does not hide one never printed" \
+    twice "$fixture" 2 2 "printed 2 of the 3 checks it planned"
+expectCount "harness: a script that hangs is stopped at the time limit, a FAIL" \
+    hang "$fixture" 1 3 "stopped at the time limit of 3 s"
 expectCount "harness: a script exiting with an error is a FAIL" \
     exit "$fixture" 3 1 "exited with status 3"
 expectCount "harness: a script without a plan is a FAIL" \
