@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "processorFolders.H"
+#include "fromEveryRank.H"
 #include "Time.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -34,10 +35,7 @@ void Foam::checkProcessorFolders(const argList& args)
     {
         return;
     }
-    List<bool> present(Pstream::nProcs(), false);
-    present[Pstream::myProcNo()] = isDir(args.path());
-    Pstream::gatherList(present);
-    Pstream::scatterList(present);
+    const List<bool> present(perRank(isDir(args.path())));
     string missing;
     forAll(present, proci)
     {
@@ -87,10 +85,10 @@ void Foam::setAsideUnevenTimes(const argList& args)
         return;
     }
 
-    List<instantList> times(Pstream::nProcs());
-    times[Pstream::myProcNo()] = TimePaths::findTimes(args.path());
-    Pstream::gatherList(times);
-    Pstream::scatterList(times);
+    const List<instantList> times
+    (
+        perRank(TimePaths::findTimes(args.path()))
+    );
 
     // The latest time every rank has
     scalar common = -GREAT;

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphDecomposition.H"
+#include "fromEveryRank.H"
 #include "sphSeeding.H"
 #include "sphStateIO.H"
 #include "PstreamBuffers.H"
@@ -517,21 +518,19 @@ void Foam::sphDecomposition::handToMeshParts
     }
 
     // Every rank sees every such place and says which it holds
-    List<pointField> places(nRanks);
-    places[me].setSize(away.size());
+    pointField myPlaces(away.size());
     forAll(away, k)
     {
-        places[me][k] = place(away[k]);
+        myPlaces[k] = place(away[k]);
     }
-    Pstream::gatherList(places);
-    Pstream::scatterList(places);
+    const List<pointField> places(perRank(myPlaces));
     labelList offset(nRanks + 1, Zero);
     forAll(places, rank)
     {
         offset[rank + 1] = offset[rank] + places[rank].size();
     }
-    List<boolList> holds(nRanks);
-    holds[me].setSize(offset[nRanks], false);
+    boolList iHold;
+    iHold.setSize(offset[nRanks], false);
     forAll(places, rank)
     {
         if (rank == me)
@@ -540,11 +539,10 @@ void Foam::sphDecomposition::handToMeshParts
         }
         forAll(places[rank], k)
         {
-            holds[me][offset[rank] + k] = search.findCell(places[rank][k]) >= 0;
+            iHold[offset[rank] + k] = search.findCell(places[rank][k]) >= 0;
         }
     }
-    Pstream::gatherList(holds);
-    Pstream::scatterList(holds);
+    const List<boolList> holds(perRank(iHold));
 
     // Each to the lowest rank that holds it
     List<DynamicList<label>> leaving(nRanks);

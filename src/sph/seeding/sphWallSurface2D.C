@@ -6,6 +6,7 @@
 
 #include "sphWallSurface.H"
 #include "unitConversion.H"
+#include "fromEveryRank.H"
 #include <algorithm>
 #include <map>
 
@@ -97,42 +98,24 @@ void Foam::sphWallSurface::followLines
 
     // Every rank's, ordered by their points (the same on any number of
     // ranks: every face is on one rank)
-    List<List<point>> ends(Pstream::nProcs());
-    List<labelList> owners(Pstream::nProcs());
+    List<point> ends;
+    labelList owners;
     {
-        List<point>& e = ends[Pstream::myProcNo()];
-        labelList& o = owners[Pstream::myProcNo()];
-        e.setSize(2*mine.size());
-        o.setSize(mine.size());
+        List<point> e(2*mine.size());
+        labelList o(mine.size());
         forAll(mine, i)
         {
             e[2*i] = mine[i].a;
             e[2*i + 1] = mine[i].b;
             o[i] = mine[i].patch;
         }
+        ends = fromEveryRank(e);
+        owners = fromEveryRank(o);
     }
-    Pstream::gatherList(ends);
-    Pstream::scatterList(ends);
-    Pstream::gatherList(owners);
-    Pstream::scatterList(owners);
-    List<wallSegment> segs;
+    List<wallSegment> segs(owners.size());
+    forAll(segs, i)
     {
-        DynamicList<wallSegment> all;
-        forAll(ends, proci)
-        {
-            forAll(owners[proci], i)
-            {
-                all.append
-                (
-                    wallSegment
-                    {
-                        ends[proci][2*i], ends[proci][2*i + 1],
-                        owners[proci][i]
-                    }
-                );
-            }
-        }
-        segs.transfer(all);
+        segs[i] = wallSegment{ends[2*i], ends[2*i + 1], owners[i]};
     }
     auto before = [&](const point& p, const point& q)
     {

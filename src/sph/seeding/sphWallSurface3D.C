@@ -6,6 +6,7 @@
 
 #include "sphWallSurface.H"
 #include "unitConversion.H"
+#include "fromEveryRank.H"
 #include <algorithm>
 
 namespace
@@ -90,39 +91,17 @@ void Foam::sphWallSurface::followPlanes
 
     // Every rank's, ordered by their points (the same on any number of
     // ranks: every face is on one rank)
-    List<pointField> rankPoints(Pstream::nProcs());
-    List<labelList> rankSizes(Pstream::nProcs());
-    List<labelList> rankPatches(Pstream::nProcs());
-    rankPoints[Pstream::myProcNo()] = std::move(myPoints);
-    rankSizes[Pstream::myProcNo()] = std::move(mySizes);
-    rankPatches[Pstream::myProcNo()] = std::move(myPatches);
-    Pstream::gatherList(rankPoints);
-    Pstream::scatterList(rankPoints);
-    Pstream::gatherList(rankSizes);
-    Pstream::scatterList(rankSizes);
-    Pstream::gatherList(rankPatches);
-    Pstream::scatterList(rankPatches);
-    pointField facePoints;
-    List<gatheredFace> faces;
+    const pointField facePoints(fromEveryRank<point>(myPoints));
+    const labelList sizes(fromEveryRank<label>(mySizes));
+    const labelList facePatches(fromEveryRank<label>(myPatches));
+    List<gatheredFace> faces(sizes.size());
     {
-        DynamicList<point> pts;
-        DynamicList<gatheredFace> all;
-        forAll(rankSizes, proci)
+        label at = 0;
+        forAll(faces, i)
         {
-            label at = 0;
-            forAll(rankSizes[proci], i)
-            {
-                const label n = rankSizes[proci][i];
-                all.append(gatheredFace{pts.size(), n, rankPatches[proci][i]});
-                for (label j = 0; j < n; ++j)
-                {
-                    pts.append(rankPoints[proci][at + j]);
-                }
-                at += n;
-            }
+            faces[i] = gatheredFace{at, sizes[i], facePatches[i]};
+            at += sizes[i];
         }
-        facePoints.transfer(pts);
-        faces.transfer(all);
     }
     std::sort
     (
