@@ -214,6 +214,19 @@ void Foam::sphWallPacking::pack
         P.r += step;
     }
 
+    // A relaxation that made the packing worse (walls whose layers leave
+    // the kernel sum low behind them draw the water in, and through) is
+    // not taken: the lattice stays as it was seeded
+    if (residual > firstResidual)
+    {
+        WarningInFunction
+            << "Packing the " << moved.size() << " fluid particles next to"
+            << " inclined or curved walls made h |grad C| grow from "
+            << firstResidual << " to " << residual << " in " << nIterations
+            << " steps: the particles keep their lattice places" << endl;
+        return;
+    }
+
     // This rank's fluid points take their packed positions
     Map<point> packed(2*moved.size());
     scalar largestMove = 0;
