@@ -42,6 +42,12 @@
         there and |X| <= MAX metres (still water must not make it drift).
         One line.
 
+    checkMovingWalls.py insideBox NAME SPHCASE MESHCASE MARGIN
+        A 3D tank: at every time sphFoam wrote, every fluid particle taken
+        back to the tank at rest (the rigid transformation fitted to
+        moveDynamicMesh's points) is within MARGIN of the box of the mesh
+        at rest. One line.
+
     checkMovingWalls.py comoving NAME SPHCASE VX VY VZ H TOL
         A tank moving at the uniform velocity V with water that starts at
         V: at every time after the first the water's velocity relative to
@@ -149,6 +155,28 @@ def inside(name, sph, meshcase, margin):
         n += 1
     ok = worst <= margin and n > 0
     print("%s %s (%d times, farthest out of the tank %.3g m%s)" % (
+        "PASS" if ok else "FAIL", name, n, worst,
+        "" if where is None else " at t = %s" % where))
+
+
+def inside_box(name, sph, meshcase, margin):
+    """Every fluid particle, taken back to the tank at rest (the rigid
+    transformation fitted to the moved mesh's points), within the box of
+    the mesh at rest (3D tanks; for a box-shaped tank its very walls)."""
+    p0 = mesh_points(meshcase, None)
+    lo, hi = p0.min(axis=0), p0.max(axis=0)
+    times = written_times(sph)
+    worst, where, n = 0.0, None, 0
+    for t in times:
+        r, c = kabsch(p0, mesh_points(meshcase, t)) \
+            if t != times[0] else (np.eye(3), np.zeros(3))
+        q = (np.array(ff.cloud(sph, t)["position"]) - c) @ r
+        out = np.maximum(lo - q, q - hi).max()
+        if out > worst:
+            worst, where = out, t
+        n += 1
+    ok = worst <= margin and n > 0
+    print("%s %s (%d times, farthest out of the tank's box %.3g m%s)" % (
         "PASS" if ok else "FAIL", name, n, worst,
         "" if where is None else " at t = %s" % where))
 
@@ -327,6 +355,8 @@ if __name__ == "__main__":
     mode, name = sys.argv[1], sys.argv[2]
     if mode == "rigid":
         rigid(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
+    elif mode == "insideBox":
+        inside_box(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
     elif mode == "inside":
         inside(name, sys.argv[3], sys.argv[4], float(sys.argv[5]))
     elif mode == "displaced":

@@ -41,49 +41,16 @@
 #   unknown motion function, a waveMaker on a patch that is not a wall, a
 #   paddle displaced at the start.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 51
+plan 57
 
-foamCase="$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/sloshingTank2D"
-
-# sloshingCase NAME: OpenFOAM's case with the tutorial's sphProperties,
-# meshed and set; prints its directory
-sloshingCase()
-{
-    local c="$testRunDir/movingWalls_$1"
-    rm -rf "$c"
-    mkdir -p "$c"
-    cp -r "$foamCase/0" "$foamCase/constant" "$foamCase/system" "$c/"
-    cp "$tutorials/sloshingTank2D/constant/sphProperties" "$c/constant/"
-    setEntry "$c" constant/sphProperties dx 0.5
-    setEntry "$c" system/controlDict endTime 4
-    setEntry "$c" system/controlDict writeInterval 0.5
-    setEntry "$c" system/controlDict writeCompression off
-    (
-        cd "$c" || exit 1
-        m4 system/blockMeshDict.m4 > system/blockMeshDict
-        blockMesh > log.blockMesh 2>&1 || exit 1
-        cp 0/alpha.water.orig 0/alpha.water
-        setFields > log.setFields 2>&1 || exit 1
-    ) || { echo "sloshingCase: $1 failed" 1>&2; return 1; }
-    echo "$c"
-}
-
-# restartAt NAME CASE HALF: the case run to HALF, then on to its endTime
-restartAt()
-{
-    local c="$2" end
-    end="$(foamDictionary -entry endTime -value "$c/system/controlDict")"
-    setEntry "$c" system/controlDict endTime "$3"
-    runSolver "$c" || { fail "$1" "first half: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
-    mv "$c/log.sphFoam" "$c/log.sphFoam.first"
-    setEntry "$c" system/controlDict endTime "$end"
-    setEntry "$c" system/controlDict startFrom latestTime
-    runSolver "$c" || { fail "$1" "second half: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
-}
+# sloshingCase NAME: OpenFOAM's sloshingTank2D (dx = 0.5 m, 4 s, writes
+# every 0.5 s), meshed and set; prints its directory
+sloshingCase() { sloshingTankCase "movingWalls_$1" 4 0.5; }
 
 # killedRestart NAME CASE TIME: the case killed after its write at TIME,
 # then run on from the last time it wrote to its endTime (the run's first
-# endTime stands: the still walls under a displaced one are seeded for it)
+# endTime stands: the still walls under a displaced one are seeded for it,
+# and the sound speed is set for the walls' speed up to it)
 killedRestart()
 {
     local c="$2"
@@ -99,13 +66,14 @@ killedRestart()
         || { fail "$1" "second part: $(tail -n 3 "$c/log.sphFoam")"; return 1; }
 }
 
-# sameOnRanks NAME MAKECASE PREFIX SERIAL TIME SPLIT: the case MAKECASE
-# PREFIX<n> run on n = 2 and 3 ranks (simple, n for N in SPLIT) writes the
-# particles of the serial run SERIAL at TIME, bit for bit
+# sameOnRanks NAME MAKECASE PREFIX SERIAL TIME SPLIT [RANKS]: the case
+# MAKECASE PREFIX<n> run on n ranks of one thread for each n of RANKS
+# ("2 3" unless given; simple, n for N in SPLIT) writes the particles of
+# the serial run SERIAL at TIME, bit for bit
 sameOnRanks()
 {
     local name="$1" make="$2" prefix="$3" serial="$4" time="$5" n par
-    for n in 2 3
+    for n in ${7:-2 3}
     do
         par="$("$make" "$prefix$n")" || return 1
         cat > "$par/system/decomposeParDict" <<EOF2
@@ -148,12 +116,7 @@ else
 fi
 
 # OpenFOAM's own motion solver moves the mesh of the same case
-mesh="$testRunDir/movingWalls_moveDynamicMesh"
-rm -rf "$mesh"
-cp -r "$one" "$mesh"
-rm -rf "$mesh"/[1-9]* "$mesh"/0.[0-9]*
-setEntry "$mesh" system/controlDict writePrecision 17
-(cd "$mesh" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+mesh="$(movedMeshCase "$one" movingWalls_moveDynamicMesh)"
 runChecker "sloshingTank2D: particles follow OpenFOAM" \
     "$testLib/checkMovingWalls.py" rigid \
     "sloshingTank2D: boundary particles where OpenFOAM's moveDynamicMesh puts the walls" \
@@ -173,12 +136,14 @@ fi
 OMP_NUM_THREADS=2 check "sloshingTank2D on 2 threads" runSolver "$two"
 sameResults "sloshingTank2D: 1 and 2 threads give the same files" \
     "$one" "$two" 4 10
-if OMP_NUM_THREADS=2 restartAt "sloshingTank2D: restart" "$half" 2
+# (killed: the sound speed is set at the start for the walls' speed up to
+# endTime, which a first half to 2 s would change)
+if killedRestart "sloshingTank2D: restart" "$half" 2
 then
-    sameResults "sloshingTank2D: restart at 2 s equals the uninterrupted run" \
+    sameResults "sloshingTank2D: killed after 2 s and restarted, equals the uninterrupted run" \
         "$one" "$half" 4 10
 else
-    fail "sloshingTank2D: restart at 2 s equals the uninterrupted run" "run failed"
+    fail "sloshingTank2D: killed after 2 s and restarted, equals the uninterrupted run" "run failed"
 fi
 
 # In parallel: 2 and 3 ranks (the tank moving across the split along y)
@@ -264,17 +229,9 @@ runChecker "water gauges in a moving tank" "$testLib/checkMovingWalls.py" \
 # moveDynamicMesh (its wave models loaded); prints its directory
 wavesMovedMesh()
 {
-    local c="$testRunDir/movingWalls_$2"
-    rm -rf "$c"
-    cp -r "$1" "$c"
-    rm -rf "$c"/[1-9]* "$c"/0.[0-9]*
-    setEntry "$c" system/controlDict writePrecision 17
-    setEntry "$c" system/controlDict libs "(waveModels)"
     # (the patch's points are set by its condition at each time: large
     # steps of the mesh's own solver put them where small ones do)
-    setEntry "$c" system/controlDict deltaT 0.05
-    (cd "$c" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
-    echo "$c"
+    movedMeshCase "$1" "movingWalls_$2" libs "(waveModels)" deltaT 0.05
 }
 
 pistonCase()
@@ -349,11 +306,13 @@ runChecker "waveMakerPiston: paddle" "$testLib/checkMovingWalls.py" \
     displaced "waveMakerPiston: paddle particles moved as moveDynamicMesh moves the paddle" \
     "$piston" "$pistonMesh" 0 0 1e-12
 
-# --- OpenFOAM's waveMakerFlap (0.5 s): the flap's particles move as
-# moveDynamicMesh moves its points, by their height
+# --- OpenFOAM's waveMakerFlap (0.5 s), its waveMaker made second order:
+# the flap's particles move as moveDynamicMesh moves its points, by their
+# height
 flap="$(pistonCase waveMakerFlap waveMakerFlap)" || exit 1
 setEntry "$flap" system/controlDict endTime 0.5
-runsDisplaced "waveMakerFlap runs, the flap moved by its waveMaker condition" \
+setEntry "$flap" 0/pointDisplacement boundaryField/leftwall/secondOrder true
+runsDisplaced "waveMakerFlap (second order) runs, the flap moved by its waveMaker condition" \
     "$flap" leftwall waveMaker
 flapMesh="$(wavesMovedMesh "$flap" waveMakerFlapMesh)"
 runChecker "waveMakerFlap: flap" "$testLib/checkMovingWalls.py" \
@@ -370,8 +329,8 @@ runChecker "waveMakerFlap: inside" "$testLib/checkMovingWalls.py" above \
 # moveDynamicMesh has the mesh at rest)
 sine="$(pistonCase waveMakerPistonSine)" || exit 1
 setEntry "$sine" system/controlDict endTime 0.75
-setEntry "$sine" 0/pointDisplacement boundaryField/leftwall \
-    "{ type uniformFixedValue; uniformValue sine; uniformValueCoeffs { frequency 1; amplitude 0.03; scale (1 0 0); level (0 0 0); } value uniform (0 0 0); }"
+sinePaddle="{ type uniformFixedValue; uniformValue sine; uniformValueCoeffs { frequency 1; amplitude 0.03; scale (1 0 0); level (0 0 0); } value uniform (0 0 0); }"
+setEntry "$sine" 0/pointDisplacement boundaryField/leftwall "$sinePaddle"
 runsDisplaced "uniformFixedValue paddle runs, moved by its condition" \
     "$sine" leftwall uniformFixedValue
 sineMesh="$(wavesMovedMesh "$sine" waveMakerPistonSineMesh)"
@@ -381,6 +340,24 @@ runChecker "uniformFixedValue paddle" "$testLib/checkMovingWalls.py" \
 runChecker "uniformFixedValue paddle: inside" "$testLib/checkMovingWalls.py" \
     above "uniformFixedValue paddle: no fluid particle below the floor" \
     "$sine" 2 0
+# Stopped by OpenFOAM's signal in the middle of the stroke and continued
+# on 2 threads, it ends as the run on one
+sineCase()
+{
+    local c
+    c="$(pistonCase "$1")" || return 1
+    setEntry "$c" system/controlDict endTime 0.75
+    setEntry "$c" 0/pointDisplacement boundaryField/leftwall "$sinePaddle"
+    echo "$c"
+}
+sineSignalled="$(sineCase waveMakerPistonSineSignalled)" || exit 1
+if signalStop "uniformFixedValue paddle" "$sineSignalled" 0.25 0.75
+then
+    sameResults "uniformFixedValue paddle: signalled, continued on 2 threads, equals the run on 1" \
+        "$sine" "$sineSignalled" 0.75 10
+else
+    fail "uniformFixedValue paddle: signalled, continued on 2 threads, equals the run on 1" "run failed"
+fi
 
 solitary="$(pistonCase waveMakerSolitary waveMakerSolitary)" || exit 1
 setEntry "$solitary" system/controlDict endTime 0.75
@@ -391,6 +368,15 @@ solitaryMesh="$(wavesMovedMesh "$solitary" waveMakerSolitaryMesh)"
 runChecker "waveMakerSolitary: paddle" "$testLib/checkMovingWalls.py" \
     displaced "waveMakerSolitary: paddle particles moved as moveDynamicMesh moves the paddle" \
     "$solitary" "$solitaryMesh" 0 0 1e-12 - 0.25
+solitaryCase()
+{
+    local c
+    c="$(pistonCase "$1" waveMakerSolitary)" || return 1
+    setEntry "$c" system/controlDict endTime 0.75
+    echo "$c"
+}
+sameOnRanks "waveMakerSolitary" solitaryCase waveMakerSolitaryRanks \
+    "$solitary" 0.75 "(N 1 1)" 2
 
 # --- OpenFOAM's waveMakerMultiPaddlePiston (3D: four pistons side by side
 # making waves at 45 degrees, the far wall absorbing them in four paddles
@@ -398,19 +384,24 @@ runChecker "waveMakerSolitary: paddle" "$testLib/checkMovingWalls.py" \
 # dx = 4 cm: each paddle's particles move as moveDynamicMesh moves its
 # points (along y, across the paddles); the far wall's paddles stay
 # within dx/4 of their place in the still water there
-multi="$testRunDir/movingWalls_waveMakerMultiPaddlePiston"
-rm -rf "$multi"
-cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerMultiPaddlePiston" "$multi"
-cp "$tutorials/sloshingTank2D/constant/sphProperties" "$multi/constant/"
-setEntry "$multi" constant/sphProperties dx 0.04
-setEntry "$multi" system/controlDict endTime 0.5
-setEntry "$multi" system/controlDict writeInterval 0.25
-sed -i 's/(100 16 140)/(50 8 35)/' "$multi/system/blockMeshDict"
-(
-    cd "$multi" || exit 1
-    cp -r 0.orig 0
-    blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1
-) || fail "waveMakerMultiPaddlePiston: meshed" "blockMesh or setFields failed"
+multiPaddleCase()
+{
+    local c="$testRunDir/movingWalls_$1"
+    rm -rf "$c"
+    cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerMultiPaddlePiston" "$c"
+    cp "$tutorials/sloshingTank2D/constant/sphProperties" "$c/constant/"
+    setEntry "$c" constant/sphProperties dx 0.04
+    setEntry "$c" system/controlDict endTime 0.5
+    setEntry "$c" system/controlDict writeInterval 0.25
+    sed -i 's/(100 16 140)/(50 8 35)/' "$c/system/blockMeshDict"
+    (
+        cd "$c" || exit 1
+        cp -r 0.orig 0
+        blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1
+    ) || { echo "multiPaddleCase: $1 failed" 1>&2; return 1; }
+    echo "$c"
+}
+multi="$(multiPaddleCase waveMakerMultiPaddlePiston)" || exit 1
 OMP_NUM_THREADS=2 runsDisplaced \
     "waveMakerMultiPaddlePiston (3D) runs, the paddles moved by their waveMaker condition" \
     "$multi" leftwall waveMaker
@@ -428,6 +419,19 @@ checkLog "waveMakerMultiPaddlePiston: the far wall absorbs in four paddles" \
 runChecker "waveMakerMultiPaddlePiston: absorber" "$testLib/checkMovingWalls.py" \
     absorber "waveMakerMultiPaddlePiston: the absorbing wall's paddles do not drift in still water" \
     "$multi" rightwall 0.01
+# The laws in 3D: 2 ranks of one thread (the flume split across the
+# paddles) and a run killed after 0.25 s and restarted give the 2-thread
+# run's particles
+sameOnRanks "waveMakerMultiPaddlePiston" multiPaddleCase \
+    waveMakerMultiPaddlePistonRanks "$multi" 0.5 "(1 N 1)" 2
+multiHalf="$(multiPaddleCase waveMakerMultiPaddlePistonRestart)" || exit 1
+if killedRestart "waveMakerMultiPaddlePiston: restart" "$multiHalf" 0.25
+then
+    sameResults "waveMakerMultiPaddlePiston: killed after 0.25 s and restarted, equals the uninterrupted run" \
+        "$multi" "$multiHalf" 0.5 10
+else
+    fail "waveMakerMultiPaddlePiston: killed after 0.25 s and restarted, equals the uninterrupted run" "run failed"
+fi
 
 # --- Bad input
 badMotion()

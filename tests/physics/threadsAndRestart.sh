@@ -148,34 +148,7 @@ sameResults "restart from the time before an incomplete one equals an uninterrup
 # uninterrupted run (set to run ten times longer, so that the signal comes
 # before its end)
 signalled="$(makeCase signalled 1)" || exit 1
-cat >> "$signalled/system/controlDict" <<'EOF2'
-OptimisationSwitches
-{
-    stopAtWriteNowSignal 10;
-}
-EOF2
-OMP_NUM_THREADS=2 sphFoam -case "$signalled" > "$signalled/log.sphFoam" 2>&1 &
-pid=$!
-waitForWrite "$signalled" $halfTime
-kill -USR1 $pid 2> /dev/null
-wait $pid
-rc=$?
-# Kept: the continued run writes log.sphFoam again
-cp "$signalled/log.sphFoam" "$signalled/log.sphFoam.signalled"
-stopped="$(grep "^Writing sphCloud at time" "$signalled/log.sphFoam.signalled" \
-    | tail -n 1 | sed 's/^Writing sphCloud at time \([^:]*\):.*/\1/')"
-if [ "$rc" -eq 0 ] && grep -qw "^End" "$signalled/log.sphFoam.signalled" \
-    && [ "$stopped" != "$halfTime" ] && [ "$stopped" != "$endTime" ]
-then
-    pass "stopAtWriteNowSignal: written at time $stopped, status 0"
-else
-    fail "stopAtWriteNowSignal: written at the signal, status 0" \
-        "status $rc, last write '$stopped'; its log ends: $(tail -n 12 \
-        "$signalled/log.sphFoam.signalled" | tr '\n' ' ')"
-fi
-setEntry "$signalled" system/controlDict startFrom latestTime
-setEntry "$signalled" system/controlDict endTime $endTime
-OMP_NUM_THREADS=2 check "run continued after the signal" runSolver "$signalled"
+signalStop "dam break" "$signalled" $halfTime $endTime
 sameResults "continued after the signal equals an uninterrupted run bit for bit" \
     "$two" "$signalled" $endTime
 

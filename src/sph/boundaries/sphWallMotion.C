@@ -18,22 +18,10 @@
 #include "barycentric2D.H"
 #include "fullPrecision.H"
 #include "MinMax.H"
+#include "fromEveryRank.H"
 
 namespace
 {
-
-//- Every rank's list, one after the other in rank order, on every rank
-template<class T>
-Foam::List<T> fromEveryRank(const Foam::UList<T>& mine)
-{
-    using namespace Foam;
-    List<List<T>> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = mine;
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-    return ListListOps::combine<List<T>>(all, accessOp<List<T>>());
-}
-
 
 //- The dynamicMeshDict of the case, if it has one
 Foam::IOobject dynamicMeshDictIO(const Foam::fvMesh& mesh)
@@ -109,6 +97,7 @@ Foam::sphWallMotion::sphWallMotion
     ),
     wholeMesh_(false),
     emptyDir_(emptyDir),
+    firstTime_(-GREAT),
     keptTime_(-GREAT),
     keptNext_(0),
     seconds_(0)
@@ -127,6 +116,40 @@ Foam::sphWallMotion::~sphWallMotion()
 {}
 
 
+void Foam::sphWallMotion::refuseDrivenMotion(const dictionary& dict)
+{
+    // drivenLinearMotion adds its velocity field (written by another
+    // solver) times the step at every call: it has no transformation at a
+    // given time that sphFoam could ask for
+    const word function
+    (
+        dict.getOrDefault<word>("solidBodyMotionFunction", word::null)
+    );
+    if (function == "drivenLinearMotion")
+    {
+        const dictionary& coeffs =
+            dict.optionalSubDict("drivenLinearMotionCoeffs");
+        FatalIOErrorInFunction(dict)
+            << "solidBodyMotionFunction drivenLinearMotion follows the"
+            << " velocity field "
+            << coeffs.getOrDefault<word>("CofGvelocity", word::null)
+            << " that another solver writes at each step, adding it up call"
+            << " by call: sphFoam, which places its walls at given times, cannot"
+            << " follow it. It follows the functions of a time: linearMotion,"
+            << " rotatingMotion, axisRotationMotion, oscillatingLinearMotion,"
+            << " oscillatingRotatingMotion, SDA, multiMotion and"
+            << " tabulated6DoFMotion" << exit(FatalIOError);
+    }
+    for (const entry& e : dict)
+    {
+        if (e.isDict())
+        {
+            refuseDrivenMotion(e.dict());
+        }
+    }
+}
+
+
 void Foam::sphWallMotion::read
 (
     const fvMesh& mesh,
@@ -141,6 +164,7 @@ void Foam::sphWallMotion::read
         dict.getCompat<word>("motionSolver", {{"solver", -1612}})
     );
     const dictionary& coeffs = dict.optionalSubDict(solver + "Coeffs");
+    refuseDrivenMotion(dict);
 
     if (solver == "solidBody")
     {
@@ -297,6 +321,10 @@ Foam::septernion Foam::sphWallMotion::transformation
     const scalar t
 ) const
 {
+    if (t <= firstTime_)
+    {
+        return septernion::I;
+    }
     time_.setTime(t, 0);
     return functions_[m].transformation();
 }
@@ -387,9 +415,11 @@ Foam::scalar Foam::sphWallMotion::place
     forAll(functions_, m)
     {
         T[m] = transformation(m, t);
-        before[m] = transformation(m, t - deltaT);
-        after[m] = transformation(m, t + deltaT);
+        before[m] = transformation(m, this->before(t));
+        after[m] =
+            this->after(t) == t ? T[m] : transformation(m, this->after(t));
     }
+
     // At t last: the frames of the cloud and the domain then ask for t
     const vectorField dAfter(followerDisplacement(t + deltaT));
     const vectorField d(followerDisplacement(t));
@@ -418,7 +448,7 @@ Foam::scalar Foam::sphWallMotion::place
         if (m >= 0)
         {
             u = (after[m].transformPoint(r0) - before[m].transformPoint(r0))
-               /(2*deltaT);
+               /deltaT;
             r = T[m].transformPoint(r0);
             w = T[m].transformPoint(w);
         }
@@ -537,6 +567,90 @@ Foam::boundBox Foam::sphWallMotion::sweep
 }
 
 
+Foam::scalar Foam::sphWallMotion::largestSpeed
+(
+    const pointField& points,
+    const labelList& patches,
+    const scalar t0,
+    const scalar t1,
+    const scalar floor
+) const
+{
+    const label nSamples = 1000;
+    auto sampled = [&](const label k)
+    {
+        return t0 + (t1 - t0)*k/nSamples;
+    };
+    // The speed of motion m at the points r, largest over the samples
+    auto fastest = [&](const label m, const UList<point>& r)
+    {
+        scalar largest = 0;
+        for (label k = 0; k <= nSamples; ++k)
+        {
+            const scalar t = sampled(k);
+            const septernion T0(transformation(m, before(t)));
+            const septernion T1(transformation(m, after(t)));
+            const label n = r.size();
+            #pragma omp parallel for schedule(static) reduction(max:largest)
+            for (label i = 0; i < n; ++i)
+            {
+                largest = max
+                (
+                    largest,
+                    mag(T1.transformPoint(r[i]) - T0.transformPoint(r[i]))
+                   /deltaT
+                );
+            }
+        }
+        return largest;
+    };
+
+    scalar largest = 0;
+    forAll(functions_, m)
+    {
+        DynamicList<point> moved;
+        forAll(points, i)
+        {
+            if (patchMotion(patches[i]) == m)
+            {
+                moved.append(points[i]);
+            }
+        }
+        if (moved.empty())
+        {
+            continue;
+        }
+        const scalar bound =
+            fastest(m, boundBox(moved, false).points());
+        largest = max(largest, bound > floor ? fastest(m, moved) : bound);
+    }
+
+    for (label k = 0; k <= nSamples && displacedPatches_.size(); ++k)
+    {
+        const scalar t = sampled(k);
+        // (copied: the kept times are overwritten by the next call)
+        const List<List<pieceVectors>> ahead(cornerDisplacements(t + deltaT));
+        const List<List<pieceVectors>>& now = cornerDisplacements(t);
+        forAll(now, patch)
+        {
+            forAll(now[patch], piece)
+            {
+                for (label c = 0; c < 3; ++c)
+                {
+                    largest = max
+                    (
+                        largest,
+                        mag(ahead[patch][piece][c] - now[patch][piece][c])
+                       /deltaT
+                    );
+                }
+            }
+        }
+    }
+    return largest;
+}
+
+
 Foam::Map<Foam::scalar> Foam::sphWallMotion::drawnBack
 (
     const scalar t0,
@@ -582,10 +696,12 @@ Foam::scalar Foam::sphWallMotion::largestMove
     const scalar t
 ) const
 {
+    // The rigid motions just after t: at the first time they are the
+    // identity by definition (transformation)
     scalar largest = 0;
     forAll(functions_, m)
     {
-        const septernion T(transformation(m, t));
+        const septernion T(transformation(m, after(t)));
         for (const point& r : points)
         {
             largest = max(largest, mag(T.transformPoint(r) - r));

@@ -32,12 +32,13 @@ Description
     in that motion's cells (the whole mesh: every wall patch). The
     boundary particles of a moving patch are placed rigidly at each time
     t: r = T(t) r0 from their seeded place r0, the nearest wall point
-    likewise, and their velocity is the motion's, the central difference
-    of T over +-deltaT (the functions give no velocity of their own). The
-    particles of a displaced patch take the forward difference over deltaT
-    instead (its error deltaT/2 times their acceleration, about 1e-6 of a
-    paddle's speed): a wave maker's condition is costly to evaluate and is
-    asked for twice per placement instead of three times.
+    likewise, and their velocity is the motion's, the difference of T over
+    deltaT up to t (the functions give no velocity of their own; its error
+    deltaT/2 times the walls' acceleration, about 1e-6 of their speed),
+    never asking a function past t (a table may end at endTime) nor, at
+    the first time, before it. The particles of a displaced patch take the
+    forward difference over deltaT: a wave maker's condition is costly to
+    evaluate and is asked for twice per placement instead of three times.
 
     The motion functions read the time of the Time they are built with:
     this class holds its own, set to whatever time the walls are placed at
@@ -92,6 +93,10 @@ class sphWallMotion
 
         //- The empty direction of a 2D case (-1 in 3D)
         label emptyDir_;
+
+        //- The case's first time: the motion functions are asked for
+        //  later times only (see transformation)
+        scalar firstTime_;
 
     // Walls moved by a displacement (0/pointDisplacement)
 
@@ -192,6 +197,10 @@ class sphWallMotion
 
     // Private Member Functions
 
+        //- Stop with an error at a drivenLinearMotion in dict or in any of
+        //  its dictionaries (see read)
+        static void refuseDrivenMotion(const dictionary& dict);
+
         //- Read the motion functions of dynamicMeshDict; the cells each
         //  moves (empty: the whole mesh)
         void read
@@ -239,11 +248,22 @@ class sphWallMotion
         //- The displacement at time t of each follower
         vectorField followerDisplacement(const scalar t) const;
 
+        //- The rigid motions' velocity at t is the difference over
+        //  deltaT up to t (never past it: a table may end at endTime),
+        //  from the first time on (never before it)
+        scalar after(const scalar t) const
+        {
+            return max(t, firstTime_ + deltaT);
+        }
+        scalar before(const scalar t) const
+        {
+            return after(t) - deltaT;
+        }
+
 
 public:
 
-    //- The interval of the velocity's differences (half of the central
-    //  one) [s]
+    //- The interval of the velocity's differences [s]
     static constexpr scalar deltaT = 1e-6;
 
     // Constructors
@@ -305,7 +325,17 @@ public:
             return patchi < patchMotion_.size() ? patchMotion_[patchi] : -1;
         }
 
-        //- The transformation of motion m at time t
+        //- The case's first time
+        void setFirstTime(const scalar first)
+        {
+            firstTime_ = first;
+        }
+
+        //- The transformation of motion m at time t; at the case's first
+        //  time and before it the identity (the walls where they were
+        //  seeded): OpenFOAM's own solvers never ask a function for the
+        //  first time (axisRotationMotion divides by zero there) or
+        //  before it (tabulated6DoFMotion's table may start there)
         septernion transformation(const label m, const scalar t) const;
 
         //- Keep the seeded places of the boundary particles (r0,
@@ -327,13 +357,30 @@ public:
         boundBox sweep(const boundBox& box, const scalar t0, const scalar t1)
             const;
 
+        //- The largest speed of the walls from t0 to t1 (sampled as sweep
+        //  samples them), or a bound of it up to floor: of the rigid
+        //  motions at the boundary points (every rank's) of the patches
+        //  they move, bounded first by the corners of the points' box (a
+        //  rigid motion is fastest at a corner of any box that holds
+        //  them), of the displaced patches at their pieces' corners. The
+        //  absorbing walls' speed follows the waves and is not known
+        //  beforehand
+        scalar largestSpeed
+        (
+            const pointField& points,
+            const labelList& patches,
+            const scalar t0,
+            const scalar t1,
+            const scalar floor
+        ) const;
+
         //- Each displaced patch and how far it goes back behind its faces
         //  at rest (along their outward normals) from t0 to t1, sampled:
         //  the still walls' layers are seeded to reach under it
         Map<scalar> drawnBack(const scalar t0, const scalar t1) const;
 
         //- The largest distance the walls are moved from the seeded points
-        //  at time t
+        //  at time t (the rigid motions' just after it, deltaT later)
         scalar largestMove(const pointField& points, const scalar t) const;
 
         //- Say what moves

@@ -515,14 +515,34 @@ void Foam::sphSolver::seed
     c0 = params_.c0;
     if (c0 <= 0)
     {
-        if (magG <= 0)
+        // The water is as fast as the walls that move it, if they are
+        // faster than the dam break would make it
+        const scalar damBreak = 2*std::sqrt(magG*H);
+        scalar wallSpeed = 0;
+        if (wallMotion_)
+        {
+            const scalar t0 = runTime_.value();
+            wallSpeed = wallMotion_->largestSpeed
+            (
+                S.boundaryPoints, S.boundaryPatches,
+                t0, max(runTime_.endTime().value(), t0), damBreak
+            );
+        }
+        if (magG <= 0 && wallSpeed <= 0)
         {
             FatalIOErrorInFunction(params_.dict())
                 << "Without gravity the sound speed cannot be derived from"
-                << " the dam-break speed 2 sqrt(g H): give c0 [m/s]"
+                << " the dam-break speed 2 sqrt(g H), nor without moving"
+                << " walls from their speed: give c0 [m/s]"
                 << exit(FatalIOError);
         }
-        c0 = params_.coefSound*2*std::sqrt(magG*H);
+        if (wallSpeed > damBreak)
+        {
+            Info<< "The walls move at up to " << wallSpeed << " m/s,"
+                << " faster than 2 sqrt(g H) = " << damBreak << " m/s:"
+                << " c0 is coefSound times their speed" << endl;
+        }
+        c0 = params_.coefSound*max(damBreak, wallSpeed);
     }
     const taitEquationOfState eos(rho0, c0, params_.gamma);
 
@@ -633,6 +653,12 @@ void Foam::sphSolver::makeSeeding
     (
         mesh_, sphWallPatches::select(mesh_), emptyDir
     );
+    const scalar t0 = min(firstTimeOfCase(), runTime_.value());
+    const scalar t1 = max(runTime_.endTime().value(), t0);
+    if (wallMotion_)
+    {
+        wallMotion_->setFirstTime(t0);
+    }
 
     // How far the displaced walls go back: over the run as this start
     // sees it, or as seeded at the start of a run being restarted (the
@@ -640,8 +666,6 @@ void Foam::sphSolver::makeSeeding
     drawnBack_.clear();
     if (wallMotion_)
     {
-        const scalar t0 = min(firstTimeOfCase(), runTime_.value());
-        const scalar t1 = max(runTime_.endTime().value(), t0);
         const Map<scalar> needed(wallMotion_->drawnBack(t0, t1));
         const dictionary* seeded =
             state ? state->findDict("wallsDrawnBack") : nullptr;
@@ -721,6 +745,26 @@ void Foam::sphSolver::restart
     sphStateIO::readBoundary(mesh_, boundary);
 
     c0 = state.get<scalar>("c0");
+    // The sound speed was set at the start for the walls' speed to the
+    // endTime then: said if this run's walls go faster
+    if (wallMotion_ && params_.c0 <= 0)
+    {
+        const scalar t = state.get<scalar>("time");
+        const scalar speed = wallMotion_->largestSpeed
+        (
+            seeding_->boundaryPoints, seeding_->boundaryPatches,
+            t, max(runTime_.endTime().value(), t), c0/params_.coefSound
+        );
+        if (params_.coefSound*speed > c0*(1 + 1e-9))
+        {
+            WarningInFunction
+                << "The walls move at up to " << speed << " m/s by endTime,"
+                << " faster than the run was started for (c0 = " << c0
+                << " m/s, coefSound " << params_.coefSound << "): the"
+                << " water may be more compressed than coefSound allows."
+                << " Start the run anew, or give c0 in sphProperties" << endl;
+        }
+    }
     step_ = state.get<label>("step");
     writeOrigin_ = state.get<scalar>("writeOrigin");
     nFluidInitial_ = state.get<label>("nFluidInitial");
