@@ -24,9 +24,20 @@ checks = [
     ("experiment impact onset", ("sensors", 0, "exp_onset"),
      0.5 + 0.01 * 594.3 / 3000, 1e-4),
     ("experiment first peak", ("sensors", 0, "exp_peak"), 2700, 1e-9),
+    ("the experiment's median first peak over its repetitions",
+     ("sensors", 0, "exp_peakMedian"), 2800, 1e-9),
 ]
 for name, key, exact, tol in checks:
     value = rows.get(key)
     ok = value is not None and abs(value - exact) <= tol * max(abs(exact), 1)
     print(("PASS sphVofCompare: %s (%.8g)" % (name, value)) if ok else
           "FAIL sphVofCompare: %s: %s, expected %.8g" % (name, value, exact))
+
+# The report places each run's first peak against the repetitions' band
+report = open(sys.argv[1].replace("summary.csv", "report.md")).read()
+for label, peak, verdict in (("sph", 3000, "yes"), ("vof", 2000, "below")):
+    line = "| 0 | %s | %.1f | 2800.0 | 2500.0-3500.0 | %.2f | %s |" % (
+        label, peak, peak / 2800.0, verdict)
+    print(("PASS sphVofCompare: the %s first peak against the experiment's"
+           " band reads '%s'" % (label, verdict)) if line in report else
+          "FAIL sphVofCompare: no line '%s' in report.md" % line)

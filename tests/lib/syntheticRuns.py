@@ -155,4 +155,7 @@ with open(os.path.join(exp, "gauge0.dat"), "w") as f:
 with open(os.path.join(exp, "mapping"), "w") as f:
     f.write("# kind stem index file tScale valueScale\n"
             "p sensors 0 sensor0.dat 0.5 1000\n"
-            "height gauges 0 gauge0.dat 0.5 0.1\n")
+            "height gauges 0 gauge0.dat 0.5 0.1\n"
+            "# the first peak over repetitions: median 2800 Pa, 95 % within"
+            " 2500-3500 Pa\n"
+            "firstPeak sensors 0 2.8 2.5 3.5 1000\n")

@@ -6,7 +6,7 @@
 # experiment), its errors for runs that do not match, and end to end on a
 # coarse, short Lobovsky dam break run by both solvers.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 62
+plan 66
 
 synthetic()
 {
@@ -38,6 +38,31 @@ then
     fi
 else
     fail "sphVofCompare runs on synthetic records" "$(tail -n 3 "$c/log")"
+fi
+
+# A firstPeak line whose band does not hold its median: an error naming
+# the mapping's line
+if [ -s "$c/experiment/mapping" ]
+then
+    bad="$testRunDir/compare_badPeak"
+    rm -rf "$bad"
+    cp -r "$c" "$bad"
+    rm -rf "$bad/out"
+    sed -i 's/^firstPeak sensors 0 2.8 2.5 3.5 1000$/firstPeak sensors 0 2.8 3 3.5 1000/' \
+        "$bad/experiment/mapping"
+    if sphVofCompare -case "$bad" -out "$bad/out" -H 0.3 \
+        -exp "$bad/experiment/mapping" > "$bad/log" 2>&1
+    then
+        fail "sphVofCompare: a firstPeak band without its median" "it ran"
+    elif grep -q "mapping line [0-9]*: firstPeak needs low <= median <= high" "$bad/log" \
+        && ! grep -q Traceback "$bad/log"
+    then
+        pass "sphVofCompare: a firstPeak band without its median is an error naming the line"
+    else
+        fail "sphVofCompare: a firstPeak band without its median" "$(tail -n 2 "$bad/log")"
+    fi
+else
+    fail "sphVofCompare: a firstPeak band without its median" "no synthetic mapping"
 fi
 
 # A VOF run whose case takes its pressure about pRefValue (a closed tank,
