@@ -6,19 +6,13 @@
 
 #include "sphWallMotion.H"
 #include "sphParticles.H"
+#include "IOdictionary.H"
 #include "solidBodyMotionFunction.H"
 #include "cellSet.H"
-#include "IOdictionary.H"
-#include "valuePointPatchField.H"
-#include "ListListOps.H"
 #include "sphWallPatches.H"
-#include "volFields.H"
 #include "clockTime.H"
 #include "triPointRef.H"
 #include "barycentric2D.H"
-#include "fullPrecision.H"
-#include "MinMax.H"
-#include "fromEveryRank.H"
 
 namespace
 {
@@ -77,7 +71,6 @@ Foam::autoPtr<Foam::sphWallMotion> Foam::sphWallMotion::New
     return motion;
 }
 
-
 Foam::sphWallMotion::sphWallMotion
 (
     const fvMesh& mesh,
@@ -111,10 +104,8 @@ Foam::sphWallMotion::sphWallMotion
     }
 }
 
-
 Foam::sphWallMotion::~sphWallMotion()
 {}
-
 
 void Foam::sphWallMotion::refuseDrivenMotion(const dictionary& dict)
 {
@@ -148,7 +139,6 @@ void Foam::sphWallMotion::refuseDrivenMotion(const dictionary& dict)
         }
     }
 }
-
 
 void Foam::sphWallMotion::read
 (
@@ -256,7 +246,6 @@ void Foam::sphWallMotion::read
     }
 }
 
-
 void Foam::sphWallMotion::assignPatches
 (
     const fvMesh& mesh,
@@ -314,7 +303,6 @@ void Foam::sphWallMotion::assignPatches
     }
 }
 
-
 Foam::septernion Foam::sphWallMotion::transformation
 (
     const label m,
@@ -328,7 +316,6 @@ Foam::septernion Foam::sphWallMotion::transformation
     time_.setTime(t, 0);
     return functions_[m].transformation();
 }
-
 
 void Foam::sphWallMotion::setReference(sphParticles& boundary)
 {
@@ -401,7 +388,6 @@ void Foam::sphWallMotion::setReference(sphParticles& boundary)
     }
     followers_.transfer(found);
 }
-
 
 Foam::scalar Foam::sphWallMotion::place
 (
@@ -488,7 +474,6 @@ Foam::scalar Foam::sphWallMotion::place
     return std::sqrt(maxSpeed2);
 }
 
-
 Foam::List<Foam::septernion> Foam::sphWallMotion::inverseFrames
 (
     const scalar t
@@ -527,7 +512,6 @@ Foam::List<Foam::septernion> Foam::sphWallMotion::inverseFrames
     return List<septernion>(std::move(frames));
 }
 
-
 Foam::boundBox Foam::sphWallMotion::sweep
 (
     const boundBox& box,
@@ -565,7 +549,6 @@ Foam::boundBox Foam::sphWallMotion::sweep
     }
     return swept;
 }
-
 
 Foam::scalar Foam::sphWallMotion::largestSpeed
 (
@@ -650,46 +633,6 @@ Foam::scalar Foam::sphWallMotion::largestSpeed
     return largest;
 }
 
-
-Foam::Map<Foam::scalar> Foam::sphWallMotion::drawnBack
-(
-    const scalar t0,
-    const scalar t1
-) const
-{
-    const label nSamples = 1000;
-    scalarField back(displacedPatches_.size(), Zero);
-    for (label k = 0; k <= nSamples && back.size(); ++k)
-    {
-        const scalar t = t0 + (t1 - t0)*k/nSamples;
-        const List<List<pieceVectors>>& corners = cornerDisplacements(t);
-        forAll(corners, patch)
-        {
-            forAll(corners[patch], piece)
-            {
-                const vector& n = pieceNormal_[patch][piece];
-                for (const vector& d : corners[patch][piece])
-                {
-                    back[patch] = max(back[patch], d & n);
-                }
-            }
-        }
-    }
-    Map<scalar> result;
-    forAll(displacedPatches_, patch)
-    {
-        result.insert(displacedPatches_[patch], back[patch]);
-    }
-    // An absorbing wall goes out by at most the still depth (else the run
-    // stops: absorb)
-    for (const absorber& a : absorbers_)
-    {
-        result.insert(a.patch, a.depthAlpha);
-    }
-    return result;
-}
-
-
 Foam::scalar Foam::sphWallMotion::largestMove
 (
     const pointField& points,
@@ -717,507 +660,6 @@ Foam::scalar Foam::sphWallMotion::largestMove
     }
     return largest;
 }
-
-
-void Foam::sphWallMotion::readDisplacement
-(
-    const fvMesh& mesh,
-    const IOdictionary& dict,
-    const boolList& wallPatches
-)
-{
-    // The libraries of the point conditions: OpenFOAM's wave conditions
-    // in libwaveModels (interFoam links it), the displacement solvers'
-    // own (uniformFixedValue, ...) in libfvMotionSolvers, and those the
-    // dictionary names, as OpenFOAM's motionSolver loads them
-    time_.libs().open(fileName("libwaveModels.so"), false);
-    time_.libs().open(fileName("libfvMotionSolvers.so"), false);
-    time_.libs().open(dict, "motionSolverLibs");
-
-    // The case's first time, where pointDisplacement is
-    const instantList times(Time::findTimes(mesh.time().path()));
-    word first("0");
-    for (const instant& t : times)
-    {
-        if (t.name() != mesh.time().constant())
-        {
-            first = t.name();
-            break;
-        }
-    }
-    time_.setTime(instant(first), 0);
-    restMesh_.reset
-    (
-        new fvMesh
-        (
-            IOobject
-            (
-                polyMesh::defaultRegion, time_.timeName(), time_,
-                IOobject::MUST_READ
-            )
-        )
-    );
-    restG_.reset
-    (
-        new uniformDimensionedVectorField
-        (
-            IOobject
-            (
-                "g", time_.constant(), *restMesh_, IOobject::MUST_READ,
-                IOobject::NO_WRITE
-            )
-        )
-    );
-    IOobject io
-    (
-        "pointDisplacement", first, *restMesh_, IOobject::MUST_READ,
-        IOobject::NO_WRITE, false
-    );
-    if (!io.typeHeaderOk<pointVectorField>(true))
-    {
-        FatalIOErrorInFunction(dict)
-            << "The displacement motion solver of this dictionary needs "
-            << io.objectPath() << ", which the case does not have"
-            << exit(FatalIOError);
-    }
-    displacement_.reset
-    (
-        new pointVectorField(io, pointMesh::New(*restMesh_))
-    );
-
-    // Which walls move: those whose condition sets their points' values,
-    // unless it holds them at zero; those whose points slide stand still
-    const wordList sliding({"zeroGradient", "slip", "fixedNormalSlip"});
-    DynamicList<label> moving;
-    const polyBoundaryMesh& patches = mesh.boundaryMesh();
-    const boolList absorbingPatches(sphWallPatches::absorbing(mesh));
-    absorberOf_.setSize(patches.size(), -1);
-    forAll(patches, patchi)
-    {
-        const pointPatchVectorField& pf =
-            displacement_->boundaryField()[patchi];
-        const word& type = pf.type();
-        const bool sets = isA<valuePointPatchField<vector>>(pf);
-        const bool still =
-            sliding.found(type)
-         || (
-                type == "fixedValue"
-             && returnReduce
-                (
-                    max(mag(static_cast<const vectorField&>
-                    (
-                        refCast<const valuePointPatchField<vector>>(pf)
-                    ))),
-                    maxOp<scalar>()
-                ) == 0
-            );
-        if (wallPatches[patchi] && absorbingPatches[patchi] && still)
-        {
-            addAbsorber(patchi, first);
-            continue;
-        }
-        if (!wallPatches[patchi])
-        {
-            if (type == "waveMaker")
-            {
-                FatalIOErrorInFunction(dict)
-                    << "waveMaker on patch " << patches[patchi].name()
-                    << " of " << io.objectPath() << ", which is not a wall:"
-                    << " the paddle must be a wall (type wall, or a wall"
-                    << " condition on U such as movingWallVelocity)"
-                    << exit(FatalIOError);
-            }
-            continue;
-        }
-        if (still)
-        {
-            continue;
-        }
-        if (!sets)
-        {
-            FatalIOErrorInFunction(dict)
-                << "Wall patch " << patches[patchi].name() << " has the "
-                << type << " condition in " << io.objectPath() << ": sphFoam"
-                << " moves walls whose condition sets their points (waveMaker,"
-                << " uniformFixedValue, fixedValue, ...) and keeps still those"
-                << " that slide " << sliding << exit(FatalIOError);
-        }
-        moving.append(patchi);
-        patchMotion_[patchi] = -1;
-    }
-    displacedPatches_.transfer(moving);
-    collectPieces();
-}
-
-
-void Foam::sphWallMotion::addAbsorber
-(
-    const label patchi,
-    const word& firstTime
-)
-{
-    const polyPatch& pp = restMesh_->boundaryMesh()[patchi];
-    // Its plane and extent, over every rank's faces; in 3D its extent
-    // along it, horizontally
-    vector area(sum(pp.faceAreas()));
-    reduce(area, sumOp<vector>());
-    const vector n(normalised(area));
-    const vector up(-normalised(restG_->value()));
-    const vector along(emptyDir_ < 0 ? normalised(up ^ n) : vector(Zero));
-    scalar plane = -GREAT, lo = GREAT, hi = -GREAT;
-    scalar first = GREAT, last = -GREAT;
-    for (const point& x : pp.localPoints())
-    {
-        plane = max(plane, n & x);
-        lo = min(lo, up & x);
-        hi = max(hi, up & x);
-        first = min(first, along & x);
-        last = max(last, along & x);
-    }
-    reduce(plane, maxOp<scalar>());
-    reduce(lo, minOp<scalar>());
-    reduce(hi, maxOp<scalar>());
-    reduce(first, minOp<scalar>());
-    reduce(last, maxOp<scalar>());
-
-    // The still depth at it, as OpenFOAM's wave models take the level: the
-    // wetted share of the patch (alpha of its cells) times its height
-    const IOdictionary waveProperties
-    (
-        IOobject
-        (
-            "waveProperties", time_.constant(), *restMesh_,
-            IOobject::MUST_READ, IOobject::NO_WRITE, false
-        )
-    );
-    const dictionary& waveDict = waveProperties.subDict(pp.name());
-    const word alphaName
-    (
-        waveDict.getOrDefault<word>("alpha", "alpha.water")
-    );
-    // Paddles side by side along it, as OpenFOAM's condition splits it
-    // (one in 2D)
-    const label nPaddle =
-        emptyDir_ < 0
-      ? waveDict.getCheckOrDefault<label>("nPaddle", 1, labelMinMax::ge(1))
-      : 1;
-    const volScalarField alpha
-    (
-        IOobject
-        (
-            alphaName, firstTime, *restMesh_, IOobject::MUST_READ,
-            IOobject::NO_WRITE, false
-        ),
-        *restMesh_
-    );
-    const scalarField alphaC
-    (
-        alpha.boundaryField()[patchi].patchInternalField()
-    );
-    const scalarField magSf(mag(pp.faceAreas()));
-    scalar wetted = sum(magSf*alphaC), total = sum(magSf);
-    reduce(wetted, sumOp<scalar>());
-    reduce(total, sumOp<scalar>());
-
-    absorber a;
-    a.patch = patchi;
-    a.normal = n;
-    a.plane = plane;
-    a.along = along;
-    a.start = first;
-    a.width = (last - first)/nPaddle;
-    a.depthAlpha = total > 0 ? (hi - lo)*wetted/total : 0;
-    a.depth0.setSize(nPaddle, -1);
-    a.X.setSize(nPaddle, 0);
-    a.U.setSize(nPaddle, 0);
-    a.tRef = time_.value();
-    absorberOf_[patchi] = absorbers_.size();
-    absorbers_.append(a);
-}
-
-
-void Foam::sphWallMotion::absorb
-(
-    const sphParticles& fluid,
-    const vector& g,
-    const scalar dx,
-    const scalar t
-)
-{
-    // The level at 4 dx in front of the wall: the particles' volumes
-    // weighted by a bump phi(s) = 15/(16 b) (1 - ((s - 4 dx)/b)^2)^2 of
-    // their distance s from it, b = 3 dx (its integral 1: the column's
-    // height, as an integral of the water fraction along a vertical line
-    // there would give it). Smooth, so that particles passing do not jump
-    // it, and off the wall, so that the gap the wall keeps between itself
-    // and the water does not change it.
-    const clockTime clock;
-    const scalar s0 = 4*dx;
-    const scalar b = 3*dx;
-    for (absorber& a : absorbers_)
-    {
-        const label nPaddle = a.X.size();
-        scalarList X(nPaddle);
-        forAll(X, k)
-        {
-            X[k] = a.at(k, t);
-        }
-        DynamicList<label> ids;
-        DynamicList<label> paddles;
-        DynamicList<scalar> shares;
-        forAll(fluid.r, i)
-        {
-            if (fluid.halo.size() && fluid.halo[i]) continue;
-            const label k = a.paddle(fluid.r[i]);
-            const scalar face = a.plane + X[k];
-            const scalar q = (face - (a.normal & fluid.r[i]) - s0)/b;
-            if (mag(q) < 1)
-            {
-                ids.append(fluid.id[i]);
-                paddles.append(k);
-                shares.append
-                (
-                    15/(16*b)*sqr(1 - sqr(q))*fluid.m[i]/fluid.rho[i]
-                );
-            }
-        }
-        // Every rank's, summed in the order of the ids; in 3D the
-        // volume over the paddle's width
-        const labelList idList(fromEveryRank<label>(ids));
-        const labelList paddleList(fromEveryRank<label>(paddles));
-        const scalarList shareList(fromEveryRank<scalar>(shares));
-        scalarField level(nPaddle, Zero);
-        for (const label j : sortedOrder(idList))
-        {
-            level[paddleList[j]] += shareList[j];
-        }
-        if (emptyDir_ < 0)
-        {
-            level /= a.width;
-        }
-
-        a.tRef = t;
-        forAll(level, k)
-        {
-            if (a.depth0[k] < 0)
-            {
-                a.depth0[k] = level[k];
-            }
-            a.X[k] = X[k];
-            // Outward where the water stands above its still depth
-            a.U[k] =
-                level[k] > 0
-              ? (level[k] - a.depth0[k])*std::sqrt(mag(g)/level[k])
-              : 0;
-
-            if (mag(X[k]) > a.depthAlpha)
-            {
-                FatalErrorInFunction
-                    << "The absorbing wall " << patchNames_[a.patch]
-                    << (nPaddle > 1 ? " (paddle " + Foam::name(k) + ")" : "")
-                    << " has moved " << X[k] << " m along its normal at"
-                    << " time " << t << ", beyond the " << a.depthAlpha
-                    << " m the floor was seeded to reach behind it (the still"
-                    << " depth there): the waves it takes up are too high for"
-                    << " it" << exit(FatalError);
-            }
-        }
-    }
-    seconds_ += clock.elapsedTime();
-}
-
-
-void Foam::sphWallMotion::writeState(dictionary& state) const
-{
-    if (absorbers_.empty())
-    {
-        return;
-    }
-    // (a list added to a dictionary is written to tokens at the default
-    // precision)
-    const fullPrecision precision;
-    dictionary walls;
-    for (const absorber& a : absorbers_)
-    {
-        dictionary d;
-        d.add("depth0", a.depth0);
-        d.add("X", a.X);
-        d.add("U", a.U);
-        d.add("time", a.tRef);
-        walls.add(patchNames_[a.patch], d);
-    }
-    state.add("absorbingWalls", walls);
-}
-
-
-void Foam::sphWallMotion::readState(const dictionary& state)
-{
-    if (absorbers_.empty())
-    {
-        return;
-    }
-    const dictionary& walls = state.subDict("absorbingWalls");
-    for (absorber& a : absorbers_)
-    {
-        const dictionary& d = walls.subDict(patchNames_[a.patch]);
-        a.depth0 = d.get<scalarList>("depth0");
-        a.X = d.get<scalarList>("X");
-        a.U = d.get<scalarList>("U");
-        a.tRef = d.get<scalar>("time");
-        if (a.X.size() != a.depth0.size() || a.U.size() != a.depth0.size())
-        {
-            FatalIOErrorInFunction(d)
-                << "The absorbing wall " << patchNames_[a.patch] << " has "
-                << a.depth0.size() << " paddles in the restart state, "
-                << "not as many as its nPaddle in constant/waveProperties"
-                << exit(FatalIOError);
-        }
-    }
-}
-
-
-void Foam::sphWallMotion::collectPieces()
-{
-    const label nP = displacedPatches_.size();
-    piecePoints_.setSize(nP);
-    pieceCorners_.setSize(nP);
-    pieceNormal_.setSize(nP);
-    forAll(displacedPatches_, k)
-    {
-        const polyPatch& pp =
-            restMesh_->boundaryMesh()[displacedPatches_[k]];
-        const pointField& local = pp.localPoints();
-        DynamicList<pieceLabels> mine(pp.size());
-        DynamicList<vector> normals(pp.size());
-        forAll(pp.localFaces(), facei)
-        {
-            const face& f = pp.localFaces()[facei];
-            const vector n(normalised(pp.faceAreas()[facei]));
-            if (emptyDir_ >= 0)
-            {
-                // The face's points on its lower side in the empty
-                // direction (a one-cell-thick mesh's face has two there)
-                scalar lo = GREAT;
-                for (const label pi : f) lo = min(lo, local[pi][emptyDir_]);
-                DynamicList<label> side(2);
-                for (const label pi : f)
-                {
-                    if (local[pi][emptyDir_] < lo + SMALL) side.append(pi);
-                }
-                if (side.size() == 2)
-                {
-                    mine.append(pieceLabels({side[0], side[1], side[1]}));
-                    normals.append(n);
-                }
-            }
-            else
-            {
-                for (label j = 1; j + 1 < f.size(); ++j)
-                {
-                    mine.append(pieceLabels({f[0], f[j], f[j + 1]}));
-                    normals.append(n);
-                }
-            }
-        }
-        piecePoints_[k].transfer(mine);
-
-        // Every rank's pieces, in rank order
-        List<pieceVectors> corners(piecePoints_[k].size());
-        forAll(corners, piece)
-        {
-            for (label j = 0; j < 3; ++j)
-            {
-                corners[piece][j] = local[piecePoints_[k][piece][j]];
-            }
-        }
-        pieceCorners_[k] = fromEveryRank<pieceVectors>(corners);
-        pieceNormal_[k] = fromEveryRank<vector>(normals);
-    }
-}
-
-
-const Foam::List<Foam::List<Foam::sphWallMotion::pieceVectors>>&
-Foam::sphWallMotion::cornerDisplacements(const scalar t) const
-{
-    for (label k = 0; k < nKeptTimes; ++k)
-    {
-        if (t == keptTime_[k] && kept_[k].size() == displacedPatches_.size())
-        {
-            return kept_[k];
-        }
-    }
-    const label slot = keptNext_;
-    keptNext_ = (keptNext_ + 1) % nKeptTimes;
-    List<List<pieceVectors>>& corners = kept_[slot];
-    time_.setTime(t, 0);
-    corners.setSize(displacedPatches_.size());
-    forAll(displacedPatches_, k)
-    {
-        pointPatchVectorField& pf =
-            displacement_->boundaryFieldRef()[displacedPatches_[k]];
-        pf.updateCoeffs();
-        const vectorField values
-        (
-            static_cast<const vectorField&>
-            (
-                refCast<const valuePointPatchField<vector>>(pf)
-            )
-        );
-        // Clears the condition's updated flag for the next time
-        pf.evaluate();
-
-        List<pieceVectors> mine(piecePoints_[k].size());
-        forAll(mine, piece)
-        {
-            for (label j = 0; j < 3; ++j)
-            {
-                mine[piece][j] = values[piecePoints_[k][piece][j]];
-            }
-        }
-        corners[k] = fromEveryRank<pieceVectors>(mine);
-    }
-    keptTime_[slot] = t;
-    return corners;
-}
-
-
-Foam::scalar Foam::sphWallMotion::largestDisplacement(const scalar t) const
-{
-    scalar largest = 0;
-    for (const List<pieceVectors>& patchCorners : cornerDisplacements(t))
-    {
-        for (const pieceVectors& corners : patchCorners)
-        {
-            for (const vector& d : corners)
-            {
-                largest = max(largest, mag(d));
-            }
-        }
-    }
-    return largest;
-}
-
-
-Foam::vectorField Foam::sphWallMotion::followerDisplacement
-(
-    const scalar t
-) const
-{
-    vectorField d(followers_.size(), Zero);
-    if (followers_.empty())
-    {
-        return d;
-    }
-    const List<List<pieceVectors>>& corners = cornerDisplacements(t);
-    forAll(followers_, f)
-    {
-        const follower& p = followers_[f];
-        const pieceVectors& c = corners[p.patch][p.piece];
-        d[f] = p.weight[0]*c[0] + p.weight[1]*c[1] + p.weight[2]*c[2];
-    }
-    return d;
-}
-
 
 void Foam::sphWallMotion::report(Ostream& os) const
 {
@@ -1253,3 +695,5 @@ void Foam::sphWallMotion::report(Ostream& os) const
         os  << ", wall patches " << flatOutput(mine) << nl;
     }
 }
+
+// ************************************************************************* //

@@ -50,7 +50,9 @@ Description
     with an error naming it: never silently a fixed wall.
 
 SourceFiles
-    sphWallMotion.C
+    sphWallMotion.C (rigid motions, placing the walls)
+    sphWallMotionDisplaced.C (walls moved by pointDisplacement)
+    sphWallMotionAbsorbers.C (absorbing walls)
 
 \*---------------------------------------------------------------------------*/
 
@@ -229,9 +231,6 @@ class sphWallMotion
 
         //- The pieces of the displaced patches (every rank's)
         void collectPieces();
-
-        //- Whether wall patch patchi absorbs the waves (see absorber)
-        bool absorbing(const label patchi, const word& firstTime) const;
 
         //- Set up an absorber on patch patchi of the mesh at rest
         void addAbsorber(const label patchi, const word& firstTime);
