@@ -30,6 +30,8 @@ a = ap.parse_args()
 
 
 def report(name, ok, why=""):
+    # named by the time, as a script checks one case at several
+    name = "%s (t = %s)" % (name, a.time)
     print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
 
 

@@ -19,6 +19,7 @@ anything sphFoam writes:
 """
 import argparse
 import math
+import os
 import re
 
 import foamfields as ff
@@ -46,6 +47,8 @@ dx = a.dx
 
 
 def report(name, ok, why):
+    # named by the case, as one script checks several tanks
+    name = "%s: %s" % (os.path.basename(os.path.normpath(a.case)), name)
     print(("PASS %s" % name) if ok else ("FAIL %s: %s" % (name, why)))
 
 
