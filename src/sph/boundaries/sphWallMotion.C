@@ -519,13 +519,12 @@ Foam::boundBox Foam::sphWallMotion::sweep
     const scalar t1
 ) const
 {
-    const label nSamples = 1000;
     boundBox swept(box);
     const pointField corners(box.points());
     scalar largest = 0;
     for (label k = 0; k <= nSamples; ++k)
     {
-        const scalar t = t0 + (t1 - t0)*k/nSamples;
+        const scalar t = sampleTime(t0, t1, k);
         forAll(functions_, m)
         {
             const septernion T(transformation(m, t));
@@ -559,18 +558,13 @@ Foam::scalar Foam::sphWallMotion::largestSpeed
     const scalar floor
 ) const
 {
-    const label nSamples = 1000;
-    auto sampled = [&](const label k)
-    {
-        return t0 + (t1 - t0)*k/nSamples;
-    };
     // The speed of motion m at the points r, largest over the samples
     auto fastest = [&](const label m, const UList<point>& r)
     {
         scalar largest = 0;
         for (label k = 0; k <= nSamples; ++k)
         {
-            const scalar t = sampled(k);
+            const scalar t = sampleTime(t0, t1, k);
             const septernion T0(transformation(m, before(t)));
             const septernion T1(transformation(m, after(t)));
             const label n = r.size();
@@ -610,7 +604,7 @@ Foam::scalar Foam::sphWallMotion::largestSpeed
 
     for (label k = 0; k <= nSamples && displacedPatches_.size(); ++k)
     {
-        const scalar t = sampled(k);
+        const scalar t = sampleTime(t0, t1, k);
         // (copied: the kept times are overwritten by the next call)
         const List<List<pieceVectors>> ahead(cornerDisplacements(t + deltaT));
         const List<List<pieceVectors>>& now = cornerDisplacements(t);

@@ -265,6 +265,15 @@ public:
     //- The interval of the velocity's differences [s]
     static constexpr scalar deltaT = 1e-6;
 
+    //- Intervals of the samples of a motion over a run (sweep, speeds,
+    //  drawnBack), and the time of sample k from t0 to t1 (k = 0 to
+    //  nSamples)
+    static constexpr label nSamples = 1000;
+    static scalar sampleTime(const scalar t0, const scalar t1, const label k)
+    {
+        return t0 + (t1 - t0)*k/nSamples;
+    }
+
     // Constructors
 
         //- From the mesh's constant/dynamicMeshDict

@@ -294,11 +294,10 @@ Foam::Map<Foam::scalar> Foam::sphWallMotion::drawnBack
     const scalar t1
 ) const
 {
-    const label nSamples = 1000;
     scalarField back(displacedPatches_.size(), Zero);
     for (label k = 0; k <= nSamples && back.size(); ++k)
     {
-        const scalar t = t0 + (t1 - t0)*k/nSamples;
+        const scalar t = sampleTime(t0, t1, k);
         const List<List<pieceVectors>>& corners = cornerDisplacements(t);
         forAll(corners, patch)
         {
