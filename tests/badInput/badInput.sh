@@ -7,7 +7,7 @@
 # writing its state; a restart after a change of dx or of the mesh stops
 # with the error that says so.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 29
+plan 30
 
 base="$(prepareCase "$tutorials/hydrostaticTank" badInputBase)" || exit 1
 props=constant/sphProperties
@@ -50,6 +50,8 @@ badEntry "dx too fine for memory" dx 1e-6 "Entry 'dx' is 1e-06" \
     "more than this machine can hold" "Use a larger dx"
 badEntry "unknown kernel" kernel gaussian "Unknown kernel type gaussian" \
     "cubicSpline" "wendlandC2" "sphProperties"
+badEntry "unknown boundary treatment" boundary adami \
+    "Unknown boundary type adami" "dbc" "mdbc" "sphProperties"
 badEntry "unknown momentum form" momentum sideways "sideways" "symmetric" \
     "asymmetric"
 badEntry "CFL out of range" CFL 1.5 "Entry 'CFL' is 1.5" "0 < CFL <= 1"

@@ -15,7 +15,6 @@
 #include "sphTestSystems.H"
 #include "sphInteraction.H"
 #include "sphDensityFilters.H"
-#include "sphWallPressure.H"
 #include "sphKernelTypes.H"
 #include "sphSpsStress.H"
 #include "mathematicalConstants.H"
@@ -329,6 +328,62 @@ TEST_CASE("mDBC extrapolates a linear fluid pressure to the wall particles exact
 }
 
 
+TEST_CASE("the boundary entry selects its member, which alone integrates its density or not", "[boundary]")
+{
+    auto pLinear = [](const point& r) { return 800 - 2000*r.y(); };
+
+    const dictionary dbcDict(sphTest::settings("dx 0.01; boundary dbc;"));
+    const sphParameters dbcParams(dbcDict);
+    autoPtr<sphSystem> d = wallWithPressure(dbcParams, 0.4, pLinear);
+    CHECK(d->models.boundary->type() == "dbc");
+    sphParticles& B = d->boundary;
+    const label nB = B.size();
+    const scalar rho0 = d->eos.rho0();
+    const scalarField rho(B.rho);
+    const scalarField rise(nB, 2.0), fall(nB, -1e6);
+
+    // From the current density; the previous one becomes it
+    d->models.boundary->advanceDensity
+    (
+        *d, rise, 0.5, sphBoundary::densityStep::fromCurrent
+    );
+    CHECK(max(mag(B.rho - (rho + 1.0))) == 0);
+    CHECK(max(mag(B.rhoPrev - rho)) == 0);
+    // The corrector starts from the previous one and keeps it
+    d->models.boundary->advanceDensity
+    (
+        *d, rise, 1.5, sphBoundary::densityStep::correct
+    );
+    CHECK(max(mag(B.rho - (rho + 3.0))) == 0);
+    CHECK(max(mag(B.rhoPrev - rho)) == 0);
+    // Never below rho0
+    d->models.boundary->advanceDensity
+    (
+        *d, fall, 1, sphBoundary::densityStep::fromPrevious
+    );
+    CHECK(min(B.rho) == rho0);
+    CHECK(max(B.rho) == rho0);
+    CHECK(max(mag(B.rhoPrev - (rho + 3.0))) == 0);
+
+    const dictionary mdbcDict(sphTest::settings("dx 0.01; boundary mdbc;"));
+    const sphParameters mdbcParams(mdbcDict);
+    autoPtr<sphSystem> m = wallWithPressure(mdbcParams, 0.4, pLinear);
+    CHECK(m->models.boundary->type() == "mdbc");
+    sphRates rates;
+    m->computeRates(rates);
+    CHECK(rates.drhodtBoundary.size() == m->boundary.size());
+    CHECK(max(mag(rates.drhodtBoundary)) == 0);
+    const scalarField rhoM(m->boundary.rho);
+    m->models.boundary->advanceDensity
+    (
+        *m, fall, 1, sphBoundary::densityStep::fromCurrent
+    );
+    CHECK(max(mag(m->boundary.rho - rhoM)) == 0);
+    // Its density is the fluid's, extrapolated: above rho0 under water
+    CHECK(max(rhoM) > rho0);
+}
+
+
 TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pressure under mDBC", "[boundary][sampling]")
 {
     const dictionary dict(sphTest::settings("dx 0.01; boundary mdbc;"));
@@ -343,14 +398,14 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
     for (const scalar x : {6.0*dx, 8.3*dx, 9.5*dx})
     {
         scalar p = 0;
-        REQUIRE(sphWallPressure::atWall(*s, point(x, 0, 0), p));
+        REQUIRE(s->models.boundary->wallPressure(*s, point(x, 0, 0), p));
         INFO("x = " << x << ": " << p << " Pa against " << pWall(x));
         CHECK(mag(p/pWall(x) - 1) < 0.02);
     }
 
     // A point in the water is not on the wall
     scalar p = 0;
-    CHECK_FALSE(sphWallPressure::atWall(*s, point(8*dx, 2*dx, 0), p));
+    CHECK_FALSE(s->models.boundary->wallPressure(*s, point(8*dx, 2*dx, 0), p));
 
     // Plain dynamic boundaries at rest density press with the fluid's
     // half only: what the wall feels is what the reading says
@@ -360,7 +415,7 @@ TEST_CASE("the wall pressure is the force on the wall per area, the fluid's pres
     (
         dbcParams, 0, [](const point&) { return 1000.0; }
     );
-    REQUIRE(sphWallPressure::atWall(*d, point(8*dx, 0, 0), p));
+    REQUIRE(d->models.boundary->wallPressure(*d, point(8*dx, 0, 0), p));
     INFO("dbc: " << p << " Pa");
     CHECK(mag(p/500 - 1) < 0.02);
 }

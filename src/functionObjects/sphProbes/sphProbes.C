@@ -8,7 +8,7 @@
 #include "functionObjectTools.H"
 #include "addToRunTimeSelectionTable.H"
 #include "IOmanip.H"
-#include "sphWallPressure.H"
+#include "sphSystem.H"
 #include "sphWallMotion.H"
 
 namespace Foam
@@ -128,7 +128,7 @@ bool Foam::functionObjects::sphProbes::write()
         }
         values[i] = sphSampling::interpolate(*s, x);
         scalar p;
-        if (wallForce_ && sphWallPressure::atWall(*s, x, p))
+        if (wallForce_ && s->models.boundary->wallPressure(*s, x, p))
         {
             values[i].p = p;
         }

@@ -9,7 +9,7 @@
 #include "sphSystemObject.H"
 #include "sphKernelTypes.H"
 #include "sphPairWalk.H"
-#include "sphModifiedBoundary.H"
+#include "sphPressureFit.H"
 
 const Foam::sphSystem* Foam::sphSampling::find
 (
@@ -89,7 +89,7 @@ Foam::sphSampling::sample Foam::sphSampling::interpolate
     // plain dynamic boundaries, a corner) the kernel-normalised sum stays
     if (sumB > 0.1)
     {
-        const sphLinearFit::result fit = sphModifiedBoundary::fitPressure(s, x);
+        const sphLinearFit::result fit = sphPressureFit::at(s, x);
         if (fit.type != sphLinearFit::kind::dry)
         {
             v.p = fit.value;

@@ -7,7 +7,7 @@
 #include "sphSolidSurfaces.H"
 #include "IOdictionary.H"
 #include "sphWallForce.H"
-#include "sphInteraction.H"
+#include "sphSystem.H"
 #include "sphSampling.H"
 #include "functionObjectTools.H"
 #include "sphWallPatches.H"
@@ -99,7 +99,7 @@ bool Foam::functionObjects::sphWallForce::write()
     }
 
     vectorField F;
-    sphInteraction::boundaryForces(*s, F);
+    s->models.boundary->forces(*s, F);
     // Each particle's moment about CofR, at the particle (where the walls
     // are now, if they move)
     vectorField M(F.size());

@@ -158,46 +158,6 @@ void withViscosity(const sphSystem& s, const Kernel& K, sphRates& rates)
 }
 
 
-//- Density rate of the dynamic boundary particles, v_ij = u_i - v_j with
-//  the boundary particle's u (its wall's velocity); boundary-boundary
-//  pairs contribute nothing
-template<class Kernel>
-void boundaryRates(const sphSystem& s, const Kernel& K, sphRates& rates)
-{
-    const scalar supp2 = sqr(2*s.h);
-    const vector* __restrict__ rF = s.fluid.r.cdata();
-    const vector* __restrict__ uF = s.fluid.u.cdata();
-    const scalar* __restrict__ mF = s.fluid.m.cdata();
-    const vector* __restrict__ rB = s.boundary.r.cdata();
-    const vector* __restrict__ uB = s.boundary.u.cdata();
-    const label nB = s.boundary.size();
-
-    // Dynamic chunks: only the wet boundary particles have work, and they
-    // lie together in the particle order (each sum is one particle's, so
-    // the schedule does not change the result)
-    #pragma omp parallel for schedule(dynamic, 64)
-    for (label i = 0; i < nB; ++i)
-    {
-        scalar drho = 0;
-        if (s.boundary.halo[i])
-        {
-            // Its owner's density arrives before it is used
-            rates.drhodtBoundary[i] = 0;
-            continue;
-        }
-        forPairsWithin
-        (
-            s.fluidCells, s.boundary.cell[i], rB[i], rF, supp2,
-            [&](const label j, const vector& d, const scalar r2)
-            {
-                // For a still wall (u_i = 0) the same bits as -(v_j . d)
-                drho += mF[j]*((uB[i] - uF[j]) & d)*K.gradFactor(std::sqrt(r2));
-            }
-        );
-        rates.drhodtBoundary[i] = drho;
-    }
-}
-
 } // End namespace sphInteraction
 } // End namespace Foam
 
@@ -222,16 +182,9 @@ void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
             {
                 withViscosity<Kernel, sphPair::asymmetricPressure>(s, K, rates);
             }
-            if (s.models.boundary.type == boundaryModel::model::dbc)
-            {
-                boundaryRates(s, K, rates);
-            }
-            else
-            {
-                rates.drhodtBoundary = 0;
-            }
         }
     );
+    s.models.boundary->densityRates(s, rates);
 }
 
 
@@ -252,90 +205,6 @@ Foam::string Foam::sphInteraction::pairLoopBuild()
         string(sizeof(pairScalar) == sizeof(float) ? "single" : "double")
       + " precision, " + Foam::name(sphPairArrays::lanes) + " lanes, "
       + isa;
-}
-
-
-void Foam::sphInteraction::boundaryForces
-(
-    const sphSystem& s,
-    const labelUList& particles,
-    vectorField& force
-)
-{
-    const sphParticles& F = s.fluid;
-    const sphParticles& B = s.boundary;
-    const label n = particles.size();
-    force.setSize(n);
-
-    withKernel
-    (
-        s.kernel(),
-        [&](const auto& K)
-        {
-            const scalar h = s.h;
-            const scalar supp2 = sqr(2*h);
-            const sphPair::artificialViscosity visc
-            {
-                s.models.viscosity.type == viscosityModel::model::artificial
-              ? s.models.viscosity.alpha*s.models.viscosity.wallFactor : 0,
-                h,
-                0.01*h*h
-            };
-
-            const bool corrected =
-                s.models.kernelCorrection.active()
-             && s.Linv.size() == F.size();
-            const tensorField& Linv = s.Linv;
-            const bool moving = B.uWall.size() == B.size();
-
-            #pragma omp parallel for schedule(static)
-            for (label k = 0; k < n; ++k)
-            {
-                const label i = particles[k];
-                vector f(Zero);
-                scalar maxMu = 0;
-                forPairsWithin
-                (
-                    s.fluidCells, B.cell[i], B.r[i], F.r.cdata(), supp2,
-                    [&](const label j, const vector& d, const scalar r2)
-                    {
-                        if (r2 > 0)
-                        {
-                            // v_ij = u_wall - v_j (-v_j for a still wall)
-                            const scalar vr =
-                                moving
-                              ? ((B.uWall[i] - F.u[j]) & d)
-                              : -(F.u[j] & d);
-                            const scalar term =
-                                B.pOverRho2[i] + F.pOverRho2[j]
-                              + visc.scalarTerm
-                                (
-                                    vr, r2, B.c[i], F.c[j], B.rho[i],
-                                    F.rho[j], maxMu
-                                );
-                            // The reaction of the fluid's force, whose
-                            // gradient the correction matrix L_j turns
-                            const vector g = corrected ? (Linv[j] & d) : d;
-                            f -=
-                                (B.m[i]*F.m[j]*term
-                                *K.gradFactor(std::sqrt(r2)))*g;
-                        }
-                    }
-                );
-                force[k] = f;
-            }
-        }
-    );
-}
-
-
-void Foam::sphInteraction::boundaryForces
-(
-    const sphSystem& s,
-    vectorField& force
-)
-{
-    boundaryForces(s, identity(s.boundary.size()), force);
 }
 
 

@@ -11,7 +11,7 @@ Description
     run-time model choice (kernel, momentum form, viscosity, density
     diffusion, XSPH, kernel gradient correction) into the template
     arguments of the one pair loop (sphFluidRates.H), once per call, then
-    adds the dynamic boundary particles' density rates.
+    asks the boundary treatment for the boundary particles' density rates.
 
 SourceFiles
     sphInteraction.C
@@ -35,18 +35,6 @@ void computeRates(const sphSystem& s, sphRates& rates);
 //  the widest vector instructions the compiler was allowed (the build's
 //  -march), for the performance report
 string pairLoopBuild();
-
-//- Force of the fluid on each boundary particle (pressure and artificial
-//  viscosity, the reaction of the symmetric form)
-void boundaryForces(const sphSystem& s, vectorField& force);
-
-//- The same for the listed boundary particles only (force in list order)
-void boundaryForces
-(
-    const sphSystem& s,
-    const labelUList& particles,
-    vectorField& force
-);
 
 //- Kernel sums of each fluid particle over all particles: sum V_j W_ij,
 //  sum V_j grad W_ij and sum V_j (r_j - r_i) (x) grad_i W_ij (the discrete

@@ -27,7 +27,7 @@ Description
 #include "densityDiffusionModel.H"
 #include "kernelCorrectionModel.H"
 #include "shiftingModel.H"
-#include "boundaryModel.H"
+#include "sphBoundary.H"
 #include "densityFilterModel.H"
 #include "timeSchemeModel.H"
 
@@ -51,7 +51,9 @@ public:
     //- Kernel gradient correction (docs/method.md, section 5a)
     kernelCorrectionModel kernelCorrection;
 
-    boundaryModel boundary;
+    //- The wall boundary treatment (run-time selected)
+    const autoPtr<sphBoundary> boundary;
+
     densityFilterModel filter;
     timeSchemeModel timeScheme;
 
@@ -63,7 +65,7 @@ public:
         xsphEpsilon(settings.getScalar("xsphEpsilon", 0.5, 0, 1)),
         shifting(settings),
         kernelCorrection(settings),
-        boundary(settings),
+        boundary(sphBoundary::New(settings)),
         filter(settings),
         timeScheme(settings)
     {}

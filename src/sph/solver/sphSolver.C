@@ -214,7 +214,10 @@ Foam::sphSolver::sphSolver
                 seeding_(),
                 gridBox,
                 kernel->support(),
-                haloLayers(boundary),
+                params_.models.boundary->haloLayers
+                (
+                    boundary, kernel->support()
+                ),
                 &anchor
             )
         );
@@ -994,28 +997,6 @@ void Foam::sphSolver::checkStep(const label bad) const
         << "    This state is not written; times written so far are"
         << " complete. Reduce CFL or check the case."
         << exit(FatalError);
-}
-
-
-Foam::label Foam::sphSolver::haloLayers(const sphParticles& boundary) const
-{
-    // Two layers: the rates of the first halo layer are then complete,
-    // and so what the rates take from the neighbours' neighbours (the
-    // kernel gradient correction, the SPS stress). The ghost nodes of the
-    // modified dynamic boundaries lie twice a boundary particle's depth
-    // into the fluid, and their sums reach a support beyond.
-    const scalar support = 2*params_.h(seeding_->nDims);
-    label layers = 2;
-    if (params_.models.boundary.type == boundaryModel::model::mdbc)
-    {
-        scalar depth = 0;
-        forAll(boundary.r, i)
-        {
-            depth = max(depth, mag(boundary.wallPoint[i] - boundary.r[i]));
-        }
-        layers = max(layers, label(std::ceil((2*depth + support)/support)));
-    }
-    return layers;
 }
 
 

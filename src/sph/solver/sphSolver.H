@@ -147,8 +147,6 @@ class sphSolver
         void removeLostParticles();
         //- Stop, on every rank, if any rank's step made a particle bad
         void checkStep(const label bad) const;
-        //- Halo depth of a parallel run, in cells of the neighbour grid
-        label haloLayers(const sphParticles& boundary) const;
 
         void write();
         //- Write the chosen formats beside the cloud, given this rank's

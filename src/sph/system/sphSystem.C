@@ -9,7 +9,6 @@
 #include "sphSystemObject.H"
 #include "sphInteraction.H"
 #include "sphDensityFilters.H"
-#include "sphModifiedBoundary.H"
 #include "sphKernelGradientCorrection.H"
 #include "sphTimeSchemes.H"
 #include "clockTime.H"
@@ -85,16 +84,7 @@ Foam::sphSystem::sphSystem
     wallTime(startTime),
     wallSpeed(0)
 {
-    if
-    (
-        models.boundary.type == boundaryModel::model::mdbc
-     && boundary.wallPoint.size() != boundary.size()
-    )
-    {
-        FatalErrorInFunction
-            << "boundary mdbc needs the wall point of every boundary"
-            << " particle" << abort(FatalError);
-    }
+    models.boundary->check(boundary);
     if (models.kernelCorrection.lattice())
     {
         // Every rank and restart computes the same factor from dx alone
@@ -200,10 +190,7 @@ void Foam::sphSystem::updatePressure()
             invBp[i] = 1/(B + fluid.p[i]);
         }
     }
-    if (models.boundary.type == boundaryModel::model::mdbc)
-    {
-        sphModifiedBoundary::updateDensity(*this);
-    }
+    models.boundary->update(*this);
     if (decomposition && wallMotion)
     {
         decomposition->shareBoundary(boundary);

@@ -6,39 +6,6 @@
 
 #include "sphTimeSchemes.H"
 
-namespace
-{
-
-//- Dynamic boundary particles: the density only, never below rho0
-void advanceBoundaryDensity
-(
-    Foam::sphSystem& s,
-    const Foam::scalarField& drhodt,
-    const Foam::scalar dt,
-    const bool fromPrevious
-)
-{
-    using namespace Foam;
-    if (s.models.boundary.type != boundaryModel::model::dbc)
-    {
-        return;
-    }
-    const scalar rho0 = s.eos.rho0();
-    sphParticles& B = s.boundary;
-    const label nB = B.size();
-    #pragma omp parallel for schedule(static)
-    for (label i = 0; i < nB; ++i)
-    {
-        const scalar rhoBase = fromPrevious ? B.rhoPrev[i] : B.rho[i];
-        const scalar rhoNew = rhoBase + dt*drhodt[i];
-        B.rhoPrev[i] = B.rho[i];
-        B.rho[i] = max(rhoNew, rho0);
-    }
-}
-
-}
-
-
 Foam::label Foam::sphTimeSchemes::verletStep
 (
     sphSystem& s,
@@ -108,7 +75,13 @@ Foam::label Foam::sphTimeSchemes::verletStep
         }
     }
 
-    advanceBoundaryDensity(s, rates.drhodtBoundary, dtU, !euler);
+    s.models.boundary->advanceDensity
+    (
+        s, rates.drhodtBoundary, dtU,
+        euler
+      ? sphBoundary::densityStep::fromCurrent
+      : sphBoundary::densityStep::fromPrevious
+    );
 
     return bad == labelMax ? -1 : bad;
 }
@@ -137,18 +110,11 @@ Foam::label Foam::sphTimeSchemes::symplecticStep
             F.u[i] += halfDt*rates.dudt[i];
             F.rho[i] += halfDt*rates.drhodtFluid[i];
         }
-        sphParticles& B = s.boundary;
-        const label nB = B.size();
-        if (s.models.boundary.type == boundaryModel::model::dbc)
-        {
-            const scalar rho0 = s.eos.rho0();
-            #pragma omp parallel for schedule(static)
-            for (label i = 0; i < nB; ++i)
-            {
-                B.rhoPrev[i] = B.rho[i];
-                B.rho[i] = max(B.rho[i] + halfDt*rates.drhodtBoundary[i], rho0);
-            }
-        }
+        s.models.boundary->advanceDensity
+        (
+            s, rates.drhodtBoundary, halfDt,
+            sphBoundary::densityStep::fromCurrent
+        );
     }
 
     // Rates at the half step, the walls there too
@@ -170,17 +136,10 @@ Foam::label Foam::sphTimeSchemes::symplecticStep
             F.u[i] = uNew;
             F.rho[i] = F.rhoPrev[i] + dt*rates.drhodtFluid[i];
         }
-        sphParticles& B = s.boundary;
-        const label nB = B.size();
-        if (s.models.boundary.type == boundaryModel::model::dbc)
-        {
-            const scalar rho0 = s.eos.rho0();
-            #pragma omp parallel for schedule(static)
-            for (label i = 0; i < nB; ++i)
-            {
-                B.rho[i] = max(B.rhoPrev[i] + dt*rates.drhodtBoundary[i], rho0);
-            }
-        }
+        s.models.boundary->advanceDensity
+        (
+            s, rates.drhodtBoundary, dt, sphBoundary::densityStep::correct
+        );
     }
 
     return s.firstBadParticle();

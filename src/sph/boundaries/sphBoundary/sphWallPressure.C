@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphWallPressure.H"
-#include "sphInteraction.H"
 #include "DynamicList.H"
 
 
@@ -97,7 +96,7 @@ bool Foam::sphWallPressure::atWall
     }
 
     vectorField force;
-    sphInteraction::boundaryForces(s, behind, force);
+    s.models.boundary->forces(s, behind, force);
     scalar sum = 0;
     forAll(behind, k)
     {

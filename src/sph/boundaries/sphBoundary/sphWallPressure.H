@@ -10,7 +10,7 @@ Description
     The pressure of the water on a wall at a point of the wall, measured as
     a transducer measures it: the force on the wall near the point per wall
     area (docs/method.md, section 12). The force is that of the fluid on
-    the boundary particles behind the wall (sphInteraction::boundaryForces,
+    the boundary particles behind the wall (sphBoundary::forces,
     the reaction of what they exert on the fluid, so the pressure summed
     over a wall is the wall force). The point's wall is that of its nearest
     boundary particle, whose offset from its wall point gives the normal n;

@@ -4,16 +4,19 @@
   SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 \*---------------------------------------------------------------------------*/
 
-#include "boundaryModel.H"
-
-const Foam::Enum<Foam::boundaryModel::model> Foam::boundaryModel::names
-({
-    { model::dbc, "dbc" },
-    { model::mdbc, "mdbc" },
-});
+#include "sphPressureFit.H"
+#include "sphKernelTypes.H"
 
 
-Foam::boundaryModel::boundaryModel(const sphSettings& settings)
-:
-    type(settings.getEnum(names, "boundary", model::dbc))
-{}
+Foam::sphLinearFit::result Foam::sphPressureFit::at
+(
+    const sphSystem& s,
+    const point& x
+)
+{
+    return withKernel
+    (
+        s.kernel(),
+        [&](const auto& K) { return fit(s, K, x); }
+    );
+}

@@ -4,68 +4,15 @@
   SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 \*---------------------------------------------------------------------------*/
 
-#include "sphModifiedBoundary.H"
+#include "modifiedDynamicBoundary.H"
+#include "sphPressureFit.H"
 #include "sphKernelTypes.H"
-#include "sphPairWalk.H"
+#include "addToRunTimeSelectionTable.H"
 
-namespace
+namespace Foam
 {
-
-template<class Kernel>
-Foam::sphLinearFit::result fit
-(
-    const Foam::sphSystem& s,
-    const Kernel& K,
-    const Foam::point& x,
-    Foam::vector* shepardU = nullptr
-)
-{
-    using namespace Foam;
-    const sphParticles& F = s.fluid;
-    const scalar supp2 = sqr(2*s.h);
-    sphLinearFit f(s.h, s.emptyDir);
-    vector sumU(Zero);
-    forPairsWithin
-    (
-        s.fluidCells, s.fluidCells.cellIndex(x), x, F.r.cdata(), supp2,
-        [&](const label j, const vector& d, const scalar r2)
-        {
-            const scalar VW = F.m[j]/F.rho[j]*K.value(std::sqrt(r2));
-            f.add(-d, VW, F.p[j]);
-            if (shepardU)
-            {
-                sumU += VW*F.u[j];
-            }
-        }
-    );
-    const sphLinearFit::result r = f.solve
-    (
-        sphModifiedBoundary::minKernelSum,
-        sphModifiedBoundary::minRcond,
-        0
-    );
-    if (shepardU)
-    {
-        *shepardU =
-            r.type == sphLinearFit::kind::dry ? Zero : sumU/f.sumW();
-    }
-    return r;
-}
-
-}
-
-
-Foam::sphLinearFit::result Foam::sphModifiedBoundary::fitPressure
-(
-    const sphSystem& s,
-    const point& x
-)
-{
-    return withKernel
-    (
-        s.kernel(),
-        [&](const auto& K) { return fit(s, K, x); }
-    );
+    defineTypeNameAndDebug(modifiedDynamicBoundary, 0);
+    addToRunTimeSelectionTable(sphBoundary, modifiedDynamicBoundary, settings);
 }
 
 
@@ -90,7 +37,8 @@ void updateAll(Foam::sphSystem& s, const Kernel& K)
     {
         const point ghost = 2*B.wallPoint[i] - B.r[i];
         vector uGhost;
-        const sphLinearFit::result p = fit(s, K, ghost, &uGhost);
+        const sphLinearFit::result p =
+            sphPressureFit::fit(s, K, ghost, &uGhost);
         const scalar pb = p.at(B.r[i] - ghost);
         const scalar rho = pb > 0 ? s.eos.rho(pb) : rho0;
         B.rho[i] = max(rho, rho0);
@@ -116,7 +64,37 @@ void updateAll(Foam::sphSystem& s, const Kernel& K)
 }
 
 
-void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
+void Foam::modifiedDynamicBoundary::check(const sphParticles& B) const
+{
+    if (B.wallPoint.size() != B.size())
+    {
+        FatalErrorInFunction
+            << "boundary mdbc needs the wall point of every boundary"
+            << " particle" << abort(FatalError);
+    }
+}
+
+
+Foam::label Foam::modifiedDynamicBoundary::haloLayers
+(
+    const sphParticles& B,
+    const scalar support
+) const
+{
+    scalar depth = 0;
+    forAll(B.r, i)
+    {
+        depth = max(depth, mag(B.wallPoint[i] - B.r[i]));
+    }
+    return max
+    (
+        sphBoundary::haloLayers(B, support),
+        label(std::ceil((2*depth + support)/support))
+    );
+}
+
+
+void Foam::modifiedDynamicBoundary::update(sphSystem& s) const
 {
     const bool moving = s.boundary.uWall.size() == s.boundary.size();
     withKernel
@@ -134,4 +112,14 @@ void Foam::sphModifiedBoundary::updateDensity(sphSystem& s)
             }
         }
     );
+}
+
+
+void Foam::modifiedDynamicBoundary::densityRates
+(
+    const sphSystem&,
+    sphRates& rates
+) const
+{
+    rates.drhodtBoundary = 0;
 }
