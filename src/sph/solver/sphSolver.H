@@ -87,6 +87,30 @@ class sphSolver
 
         static autoPtr<IOdictionary> readTransport(const Time& runTime);
 
+        //- constant/g, none along the empty direction of a 2D case
+        static vector caseGravity(const Time& runTime, const fvMesh& mesh);
+
+        //- Particles of this rank's share, summed over ranks
+        static label nParticles(const sphParticles& particles);
+
+        //- What the settings derive (nDims, h, c0, layers, mass), for the
+        //  settings table
+        void logDerivedSettings
+        (
+            const sphParticles& boundary,
+            const scalar c0
+        ) const;
+
+        //- The decomposition (in parallel) and the system of the seeded or
+        //  restarted particles, on a grid over the walls' sweep
+        void makeSystem
+        (
+            sphParticles&& fluid,
+            sphParticles&& boundary,
+            const scalar c0,
+            autoPtr<sphKernel>&& kernel
+        );
+
         //- The first time of the case, the one seeding starts from
         scalar firstTimeOfCase() const;
 
@@ -103,6 +127,14 @@ class sphSolver
             const volScalarField* alpha,
             const dictionary* state = nullptr
         );
+
+        //- The water fraction of the start time, checked to hold water
+        tmp<volScalarField> readWater() const;
+
+        //- c0 if given, else coefSound times the larger of the dam-break
+        //  speed 2 sqrt(g H) and the moving walls' largest speed to
+        //  endTime
+        scalar soundSpeed(const sphSeeding& S, const scalar gH) const;
 
         //- Fresh particles from the water of the start time
         void seed
