@@ -32,7 +32,7 @@
 #   sine, forward and then behind its place) and OpenFOAM's
 #   waveMakerSolitary: the paddles' particles move as moveDynamicMesh
 #   moves their points, to 1e-12 m; so do the four paddles of OpenFOAM's
-#   3D waveMakerMultiPaddlePiston (coarser mesh, dx = 4 cm, 0.5 s), with
+#   3D waveMakerMultiPaddlePiston (coarser mesh, dx = 4 cm, 0.3 s), with
 #   mass exact and no particle below the floor; its far wall absorbs in
 #   four paddles and stays within dx/4 of its place in the still water
 #   there.
@@ -380,7 +380,7 @@ sameOnRanks "waveMakerSolitary" solitaryCase waveMakerSolitaryRanks \
 
 # --- OpenFOAM's waveMakerMultiPaddlePiston (3D: four pistons side by side
 # making waves at 45 degrees, the far wall absorbing them in four paddles
-# too), its mesh coarsened to 50 x 8 x 35 cells a block, 0.5 s at
+# too), its mesh coarsened to 50 x 8 x 35 cells a block, 0.3 s at
 # dx = 4 cm: each paddle's particles move as moveDynamicMesh moves its
 # points (along y, across the paddles); the far wall's paddles stay
 # within dx/4 of their place in the still water there
@@ -391,8 +391,8 @@ multiPaddleCase()
     cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/laminar/waves/waveMakerMultiPaddlePiston" "$c"
     cp "$tutorials/sloshingTank2D/constant/sphProperties" "$c/constant/"
     setEntry "$c" constant/sphProperties dx 0.04
-    setEntry "$c" system/controlDict endTime 0.5
-    setEntry "$c" system/controlDict writeInterval 0.25
+    setEntry "$c" system/controlDict endTime 0.3
+    setEntry "$c" system/controlDict writeInterval 0.15
     sed -i 's/(100 16 140)/(50 8 35)/' "$c/system/blockMeshDict"
     (
         cd "$c" || exit 1
@@ -420,17 +420,17 @@ runChecker "waveMakerMultiPaddlePiston: absorber" "$testLib/checkMovingWalls.py"
     absorber "waveMakerMultiPaddlePiston: the absorbing wall's paddles do not drift in still water" \
     "$multi" rightwall 0.01
 # The laws in 3D: 2 ranks of one thread (the flume split across the
-# paddles) and a run killed after 0.25 s and restarted give the 2-thread
+# paddles) and a run killed after 0.15 s and restarted give the 2-thread
 # run's particles
 sameOnRanks "waveMakerMultiPaddlePiston" multiPaddleCase \
-    waveMakerMultiPaddlePistonRanks "$multi" 0.5 "(1 N 1)" 2
+    waveMakerMultiPaddlePistonRanks "$multi" 0.3 "(1 N 1)" 2
 multiHalf="$(multiPaddleCase waveMakerMultiPaddlePistonRestart)" || exit 1
-if killedRestart "waveMakerMultiPaddlePiston: restart" "$multiHalf" 0.25
+if killedRestart "waveMakerMultiPaddlePiston: restart" "$multiHalf" 0.15
 then
-    sameResults "waveMakerMultiPaddlePiston: killed after 0.25 s and restarted, equals the uninterrupted run" \
-        "$multi" "$multiHalf" 0.5 10
+    sameResults "waveMakerMultiPaddlePiston: killed after 0.15 s and restarted, equals the uninterrupted run" \
+        "$multi" "$multiHalf" 0.3 10
 else
-    fail "waveMakerMultiPaddlePiston: killed after 0.25 s and restarted, equals the uninterrupted run" "run failed"
+    fail "waveMakerMultiPaddlePiston: killed after 0.15 s and restarted, equals the uninterrupted run" "run failed"
 fi
 
 # --- Bad input

@@ -120,61 +120,139 @@ void dilate
 }
 
 
-
-Foam::polyMesh::cellDecomposition Foam::sphSeeding::pointLocation
-(
-    const polyMesh& mesh
-)
+namespace Foam
 {
-    // Face planes are exact for convex cells with flat faces (blockMesh
-    // boxes) and an order of magnitude faster; OpenFOAM's tet
-    // decomposition is exact for any polyhedron (snappyHexMesh's concave
-    // or warped cells)
-    labelHashSet concave;
-    labelHashSet warped;
-    mesh.checkConcaveCells(false, &concave);
-    mesh.checkFaceFlatness(false, 1 - 1e-9, &warped);
-    const label nConcave = returnReduce(concave.size(), sumOp<label>());
-    const label nWarped = returnReduce(warped.size(), sumOp<label>());
-    if (nConcave == 0 && nWarped == 0)
-    {
-        Info<< "Points located in the mesh's cells by their face planes"
-            << " (convex cells, flat faces)" << endl;
-        return polyMesh::FACE_PLANES;
-    }
-    Info<< "Points located in the mesh's cells by OpenFOAM's tet"
-        << " decomposition (" << nConcave << " concave cells, "
-        << nWarped << " warped faces)" << endl;
-    return polyMesh::CELL_TETS;
-}
-
-Foam::sphSeeding::sphSeeding
-(
-    const fvMesh& mesh,
-    const meshSearch& search,
-    const dictionary& dict,
-    const scalar dx,
-    const label nLayers,
-    const volScalarField* alpha,
-    const Map<scalar>& drawnBack
-)
-:
-    nDims(mesh.nSolutionD()),
-    emptyDir(-1),
-    depth(1),
-    wallPatches(sphWallPatches::select(mesh)),
-    waterVolume(0),
-    dx_(dx)
+namespace
 {
-    if (nDims < 2)
-    {
-        FatalErrorInFunction
-            << "The mesh of " << mesh.time().path() << " has "
-            << nDims << " solution direction(s): sphFoam runs 2D meshes"
-            << " (one cell thick, empty front and back) and 3D meshes"
-            << exit(FatalError);
-    }
 
+//- The stages of seeding a mesh, in the order the sphSeeding constructor
+//  takes them, each reading what the earlier ones made: the results are
+//  the seeding's own members (by reference, under their names), the rest
+//  is what one stage hands the next
+class seedingStages
+{
+    // The seeding's results
+    sphDomainMask& mask;
+    labelList& latticeRank;
+    List<char>& water;
+    label& emptyDir;
+    scalar& depth;
+    scalar& waterVolume;
+    const label nDims;
+    const boolList& wallPatches;
+    pointField& boundaryPoints;
+    labelList& boundaryPatches;
+    pointField& boundaryWallPoints;
+    labelList& boundaryIds;
+    pointField& fluidPoints;
+    labelList& fluidIds;
+
+    // The inputs
+    const fvMesh& mesh;
+    const meshSearch& search;
+    const dictionary& dict;
+    const scalar dx;
+    const label nLayers;
+    const volScalarField* alpha;
+    const Map<scalar>& drawnBack;
+    const boundBox& bb;
+    const Vector<label>& solD;
+
+    // Handed between the stages
+    scalar farthestBack = 0;
+    label margin = 0;
+    label nPoints = 0;
+    //- The mesh cell of each lattice point (-1 outside this rank's mesh)
+    labelList cellOf;
+    autoPtr<sphSolidSurfaces> solidsPtr;
+    //- Water set by setFields inside the wall surfaces (lattice points)
+    label nSolidWater = 0;
+    List<char> inside, nearInside, nearOutside, nearSwept;
+    DynamicList<label> displacedFaces, stillFaces, stillFacePatch;
+    treeBoundBox overall;
+    //- The lattice points near a wall, and their nearest walls
+    DynamicList<label> nearWallPoints;
+    List<nearestWall> nearest, nearestStill;
+    scalar halfDiag2 = 0;
+    scalar searchRadius2 = 0;
+
+public:
+
+    seedingStages
+    (
+        sphSeeding& S,
+        const fvMesh& mesh,
+        const meshSearch& search,
+        const dictionary& dict,
+        const scalar dx,
+        const label nLayers,
+        const volScalarField* alpha,
+        const Map<scalar>& drawnBack
+    )
+    :
+        mask(S.mask),
+        latticeRank(S.latticeRank),
+        water(S.water),
+        emptyDir(S.emptyDir),
+        depth(S.depth),
+        waterVolume(S.waterVolume),
+        nDims(S.nDims),
+        wallPatches(S.wallPatches),
+        boundaryPoints(S.boundaryPoints),
+        boundaryPatches(S.boundaryPatches),
+        boundaryWallPoints(S.boundaryWallPoints),
+        boundaryIds(S.boundaryIds),
+        fluidPoints(S.fluidPoints),
+        fluidIds(S.fluidIds),
+        mesh(mesh),
+        search(search),
+        dict(dict),
+        dx(dx),
+        nLayers(nLayers),
+        alpha(alpha),
+        drawnBack(drawnBack),
+        bb(mesh.bounds()),
+        solD(mesh.solutionD())
+    {}
+
+    //- Wall patches are needed
+    void checkWallPatches() const;
+
+    //- How far the lattice reaches past the mesh
+    void findMargin();
+
+    //- The lattice over the mesh, if there is memory for it
+    void sizeLattice();
+
+    //- The cell and rank of every lattice point
+    void locateLattice();
+
+    //- Lattice points inside the wall surfaces are solid
+    void cutSolids();
+
+    //- Which points are inside, and the layers around the inside
+    void markLayers();
+
+    //- The outside points under the water behind displaced walls
+    void sweepDisplacedWalls();
+
+    //- The nearest wall and open faces of the points near a wall
+    void findNearestWalls();
+
+    //- The wall surfaces, where nearer than the wall patches
+    void takeNearerSurfaces();
+
+    //- The boundary particles: lattice points behind the walls, then the
+    //  particles that follow inclined walls
+    void placeBoundary();
+
+    //- The fluid particles, the water points and the water volume
+    void seedWater();
+};
+
+
+void seedingStages::checkWallPatches() const
+{
     // Wall patches are needed: they hold the fluid. One without faces on
     // any rank holds nothing (a misspelt or emptied patch of the mesh's
     // dictionary): said, and the run goes on with the others
@@ -210,19 +288,24 @@ Foam::sphSeeding::sphSeeding
             << " solid walls to wall in system/blockMeshDict"
             << exit(FatalError);
     }
+}
 
-    const boundBox& bb = mesh.bounds();
-    const Vector<label>& solD = mesh.solutionD();
 
+void seedingStages::findMargin()
+{
     // The lattice reaches past the mesh by the boundary layers, and by as
     // far as a displaced wall goes back behind it
-    scalar farthestBack = 0;
+    farthestBack = 0;
     forAllConstIters(drawnBack, iter)
     {
         farthestBack = max(farthestBack, iter.val());
     }
-    const label margin = nLayers + label(std::ceil(farthestBack/dx - 1e-6));
+    margin = nLayers + label(std::ceil(farthestBack/dx - 1e-6));
+}
 
+
+void seedingStages::sizeLattice()
+{
     mask.n = labelVector(1, 1, 1);
     for (direction d = 0; d < 3; ++d)
     {
@@ -270,13 +353,17 @@ Foam::sphSeeding::sphSeeding
         }
     }
 
-    const label nPoints = mask.size();
+    nPoints = mask.size();
     mask.states.setSize(nPoints, sphDomainMask::OUTSIDE);
+}
 
+
+void seedingStages::locateLattice()
+{
     // Cell of every lattice point, by the solver's search (one octree
     // for the seeding and the cloud writes)
     const boundBox meshBox(mesh.points(), false);
-    labelList cellOf(nPoints, -1);
+    cellOf.setSize(nPoints, -1);
     for (label k = 0; k < mask.n.z(); ++k)
     for (label j = 0; j < mask.n.y(); ++j)
     for (label i = 0; i < mask.n.x(); ++i)
@@ -324,12 +411,17 @@ Foam::sphSeeding::sphSeeding
         Pstream::listCombineGather(latticeRank, maxEqOp<label>());
         Pstream::listCombineScatter(latticeRank);
     }
+}
 
+
+void seedingStages::cutSolids()
+{
     // Lattice points inside the wall surfaces (obstacles not cut out of
     // the mesh) are solid: outside the domain, as behind a wall patch.
     // Every rank has the surfaces and the whole lattice.
-    const sphSolidSurfaces solids(mesh, dict);
-    label nSolidWater = 0;
+    solidsPtr.reset(new sphSolidSurfaces(mesh, dict));
+    const sphSolidSurfaces& solids = solidsPtr();
+    nSolidWater = 0;
     if (!solids.empty())
     {
         DynamicList<label> inMesh;
@@ -369,8 +461,12 @@ Foam::sphSeeding::sphSeeding
         Info<< "    " << nSolid << " lattice points of the mesh lie inside"
             << " them" << endl;
     }
+}
 
-    List<char> inside(nPoints);
+
+void seedingStages::markLayers()
+{
+    inside.setSize(nPoints);
     forAll(inside, idx)
     {
         inside[idx] = latticeRank[idx] >= 0;
@@ -378,13 +474,13 @@ Foam::sphSeeding::sphSeeding
 
     // Outside points within nLayers of the inside (Chebyshev distance, so
     // corners are filled) and inside points next to the outside
-    List<char> nearInside(inside);
-    List<char> outside(nPoints);
+    nearInside = inside;
+    List<char> outside(inside);
     forAll(outside, idx)
     {
         outside[idx] = !inside[idx];
     }
-    List<char> nearOutside(outside);
+    nearOutside = outside;
     for (direction d = 0; d < 3; ++d)
     {
         if (solD[d] != -1)
@@ -396,9 +492,6 @@ Foam::sphSeeding::sphSeeding
 
     // Wall faces of the patches that move by a displacement, and of those
     // that stand still or move rigidly
-    DynamicList<label> displacedFaces;
-    DynamicList<label> stillFaces;
-    DynamicList<label> stillFacePatch;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
         if (!wallPatches[pp.index()] || isA<emptyPolyPatch>(pp))
@@ -412,13 +505,17 @@ Foam::sphSeeding::sphSeeding
             if (!displaced) stillFacePatch.append(pp.index());
         }
     }
-    treeBoundBox overall(mesh.points());
+    overall = treeBoundBox(mesh.points());
     overall.inflate(1e-4);
+}
 
+
+void seedingStages::sweepDisplacedWalls()
+{
     // Where water follows a displaced wall drawn back: the outside points
     // behind its faces (their foot on a face, not its edge) within the
     // distance it goes back. The still walls' layers reach under them.
-    List<char> nearSwept(nPoints, char(0));
+    nearSwept.setSize(nPoints, char(0));
     if (!drawnBack.empty())
     {
         const indexedOctree<treeDataFace> displacedTree
@@ -469,7 +566,11 @@ Foam::sphSeeding::sphSeeding
                 << " walls reach under the water behind it" << endl;
         }
     }
+}
 
+
+void seedingStages::findNearestWalls()
+{
     // Nearest wall and nearest open boundary face (empty and coupled
     // patches excluded): a point behind a wall is nearer to a wall face
     // than to any open face, and a face within half a voxel diagonal
@@ -500,16 +601,15 @@ Foam::sphSeeding::sphSeeding
         treeDataFace(false, mesh, openFaces), overall, 8, 10, 3.0
     );
 
-    scalar halfDiag2 = 0;
+    halfDiag2 = 0;
     for (direction d = 0; d < 3; ++d)
     {
         if (solD[d] != -1) halfDiag2 += sqr(0.5*dx);
     }
-    const scalar searchRadius2 = sqr((nLayers + 1)*dx + farthestBack)*nDims;
+    searchRadius2 = sqr((nLayers + 1)*dx + farthestBack)*nDims;
 
     // The nearest wall and open faces of the lattice points near a wall,
     // among this rank's faces; in parallel the nearest over all ranks
-    DynamicList<label> nearWallPoints;
     forAll(inside, idx)
     {
         if (inside[idx] ? nearOutside[idx] : (nearInside[idx] || nearSwept[idx]))
@@ -517,9 +617,9 @@ Foam::sphSeeding::sphSeeding
             nearWallPoints.append(idx);
         }
     }
-    List<nearestWall> nearest(nearWallPoints.size());
+    nearest.setSize(nearWallPoints.size());
     // Beside a displaced wall: the nearest of the other walls
-    List<nearestWall> nearestStill(drawnBack.empty() ? 0 : nearest.size());
+    nearestStill.setSize(drawnBack.empty() ? 0 : nearest.size());
     const indexedOctree<treeDataFace> stillTree
     (
         treeDataFace
@@ -572,10 +672,16 @@ Foam::sphSeeding::sphSeeding
         Pstream::listCombineGather(nearestStill, nearestWall::combine());
         Pstream::listCombineScatter(nearestStill);
     }
+}
+
+
+void seedingStages::takeNearerSurfaces()
+{
     // The wall surfaces, where nearer than the wall patches and within
     // the mesh's bounds (an obstacle's STL may reach through the floor:
     // that part is not a wall the water meets); their particles are
     // numbered as patches after the mesh's
+    const sphSolidSurfaces& solids = solidsPtr();
     if (!solids.empty())
     {
         treeBoundBox wetBox(bb);
@@ -602,7 +708,11 @@ Foam::sphSeeding::sphSeeding
             }
         }
     }
+}
 
+
+void seedingStages::placeBoundary()
+{
     forAll(inside, idx)
     {
         mask.states[idx] =
@@ -685,6 +795,15 @@ Foam::sphSeeding::sphSeeding
         boundaryId.append(nPoints + i);
     }
 
+    boundaryPoints.transfer(boundary);
+    boundaryPatches.transfer(boundaryPatch);
+    boundaryWallPoints.transfer(boundaryWallPoint);
+    boundaryIds.transfer(boundaryId);
+}
+
+
+void seedingStages::seedWater()
+{
     // Fluid where this rank holds the lattice point (once over all ranks)
     DynamicList<point> fluid;
     DynamicList<label> fluidId;
@@ -724,10 +843,6 @@ Foam::sphSeeding::sphSeeding
         }
     }
 
-    boundaryPoints.transfer(boundary);
-    boundaryPatches.transfer(boundaryPatch);
-    boundaryWallPoints.transfer(boundaryWallPoint);
-    boundaryIds.transfer(boundaryId);
     fluidPoints.transfer(fluid);
     fluidIds.transfer(fluidId);
 
@@ -742,7 +857,7 @@ Foam::sphSeeding::sphSeeding
         waterVolume /= depth;
         // Less the water set inside the wall surfaces (by lattice points:
         // the cells do not know the surfaces)
-        if (!solids.empty())
+        if (!solidsPtr->empty())
         {
             const scalar displaced =
                 returnReduce(nSolidWater, sumOp<label>())
@@ -779,6 +894,82 @@ Foam::sphSeeding::sphSeeding
             }
         }
     }
+}
+
+}
+}
+
+
+Foam::polyMesh::cellDecomposition Foam::sphSeeding::pointLocation
+(
+    const polyMesh& mesh
+)
+{
+    // Face planes are exact for convex cells with flat faces (blockMesh
+    // boxes) and an order of magnitude faster; OpenFOAM's tet
+    // decomposition is exact for any polyhedron (snappyHexMesh's concave
+    // or warped cells)
+    labelHashSet concave;
+    labelHashSet warped;
+    mesh.checkConcaveCells(false, &concave);
+    mesh.checkFaceFlatness(false, 1 - 1e-9, &warped);
+    const label nConcave = returnReduce(concave.size(), sumOp<label>());
+    const label nWarped = returnReduce(warped.size(), sumOp<label>());
+    if (nConcave == 0 && nWarped == 0)
+    {
+        Info<< "Points located in the mesh's cells by their face planes"
+            << " (convex cells, flat faces)" << endl;
+        return polyMesh::FACE_PLANES;
+    }
+    Info<< "Points located in the mesh's cells by OpenFOAM's tet"
+        << " decomposition (" << nConcave << " concave cells, "
+        << nWarped << " warped faces)" << endl;
+    return polyMesh::CELL_TETS;
+}
+
+
+Foam::sphSeeding::sphSeeding
+(
+    const fvMesh& mesh,
+    const meshSearch& search,
+    const dictionary& dict,
+    const scalar dx,
+    const label nLayers,
+    const volScalarField* alpha,
+    const Map<scalar>& drawnBack
+)
+:
+    nDims(mesh.nSolutionD()),
+    emptyDir(-1),
+    depth(1),
+    wallPatches(sphWallPatches::select(mesh)),
+    waterVolume(0),
+    dx_(dx)
+{
+    if (nDims < 2)
+    {
+        FatalErrorInFunction
+            << "The mesh of " << mesh.time().path() << " has "
+            << nDims << " solution direction(s): sphFoam runs 2D meshes"
+            << " (one cell thick, empty front and back) and 3D meshes"
+            << exit(FatalError);
+    }
+
+    seedingStages stages
+    (
+        *this, mesh, search, dict, dx, nLayers, alpha, drawnBack
+    );
+    stages.checkWallPatches();
+    stages.findMargin();
+    stages.sizeLattice();
+    stages.locateLattice();
+    stages.cutSolids();
+    stages.markLayers();
+    stages.sweepDisplacedWalls();
+    stages.findNearestWalls();
+    stages.takeNearerSurfaces();
+    stages.placeBoundary();
+    stages.seedWater();
 }
 
 

@@ -113,8 +113,6 @@ Foam::sphSolver::sphSolver
     cloudName_("sphCloud"),
     step_(0),
     writeOrigin_(runTime.startTime().value()),
-    nFluidInitial_(0),
-    nLost_(0),
     stepsThisRun_(0),
     loopSeconds_(0),
     loopCpuSeconds_(0)
@@ -352,9 +350,9 @@ void Foam::sphSolver::removeLostParticles()
         return;
     }
 
-    nLost_ += nLostNow;
+    count_.lost += nLostNow;
     Info<< "Lost " << nLostNow << " fluid particle(s) that left the mesh"
-        << " at time " << runTime_.timeName() << " (" << nLost_
+        << " at time " << runTime_.timeName() << " (" << count_.lost
         << " in all)" << endl;
     if (lost.size())
     {
@@ -365,11 +363,11 @@ void Foam::sphSolver::removeLostParticles()
     }
     s.removeFluid(lost);
 
-    if (nLost_ > params_.maxLostFraction*nFluidInitial_)
+    if (count_.lost > params_.maxLostFraction*count_.seeded)
     {
         FatalErrorInFunction
-            << "At time " << runTime_.timeName() << " " << nLost_ << " of "
-            << nFluidInitial_ << " fluid particles have left the mesh, more"
+            << "At time " << runTime_.timeName() << " " << count_.lost
+            << " of " << count_.seeded << " fluid particles have left the mesh, more"
             << " than maxLostFraction " << params_.maxLostFraction
             << " (constant/sphProperties)." << nl
             << "    Check that the walls are of type wall, or reduce CFL."
@@ -419,7 +417,7 @@ void Foam::sphSolver::log(const clockTime& clock) const
         << "deltaT = " << runTime_.deltaTValue()
         << "  step = " << step_
         << "  particles = " << nParticles(system_->fluid)
-        << " (lost " << nLost_ << ")" << nl
+        << " (lost " << count_.lost << ")" << nl
         << "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
         << "  ClockTime = " << runTime_.elapsedClockTime() << " s"
         << "  EstimatedTimeLeft = " << label(left + 0.5) << " s"

@@ -36,6 +36,7 @@ SourceFiles
 #include "clockTime.H"
 #include "sphSystemObject.H"
 #include "sphOutputFormats.H"
+#include "sphParticleCount.H"
 
 namespace Foam
 {
@@ -72,9 +73,8 @@ class sphSolver
         label step_;
         //- Origin of the write schedule
         scalar writeOrigin_;
-        //- Fluid particles at the start, and lost since
-        label nFluidInitial_;
-        label nLost_;
+        //- Fluid particles seeded, created and removed
+        sphParticleCount count_;
 
         //- Performance counters of this session
         label stepsThisRun_;

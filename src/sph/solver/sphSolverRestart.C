@@ -123,8 +123,7 @@ void Foam::sphSolver::restart
     }
     step_ = state.get<label>("step");
     writeOrigin_ = state.get<scalar>("writeOrigin");
-    nFluidInitial_ = state.get<label>("nFluidInitial");
-    nLost_ = state.get<label>("nLost");
+    count_.read(state);
     checkCloud(fluid, state);
 
     // The exact time (the folder name is rounded)
@@ -148,11 +147,11 @@ void Foam::sphSolver::checkCloud
     const dictionary& state
 ) const
 {
-    // Every particle seeded and not lost, once: a processor folder
-    // without its cloud, or a cloud of another time or run, is refused
-    // (on every rank, so that none waits for the others)
+    // Every particle seeded or created and not removed, once: a
+    // processor folder without its cloud, or a cloud of another time or
+    // run, is refused (on every rank, so that none waits for the others)
     const label nRead = returnReduce(fluid.size(), sumOp<label>());
-    const label nExpected = nFluidInitial_ - nLost_;
+    const label nExpected = count_.expected();
     const fileName cloudPath
     (
         runTime_.timeName()/cloud::prefix/cloudName_
@@ -163,7 +162,7 @@ void Foam::sphSolver::checkCloud
             << "The cloud " << cloudPath << " holds " << nRead
             << " fluid particles" << (Pstream::parRun() ? " (all ranks)" : "")
             << "; the run's state expects " << nExpected << " ("
-            << nFluidInitial_ << " seeded, " << nLost_ << " lost). The"
+            << count_.sum().c_str() << "). The"
             << " cloud does not belong to this time: a processor folder"
             << " without its cloud, or files of another run"
             << exit(FatalIOError);

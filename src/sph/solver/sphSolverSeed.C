@@ -302,7 +302,7 @@ void Foam::sphSolver::seed
     }
     boundary.wallPoint = S.boundaryWallPoints;
 
-    nFluidInitial_ = returnReduce(fluid.size(), sumOp<label>());
+    count_.seeded = returnReduce(fluid.size(), sumOp<label>());
 
     const scalar latticeMass = returnReduce(sum(fluid.m), sumOp<scalar>());
     const scalar waterMass = rho0*S.waterVolume;
@@ -311,7 +311,7 @@ void Foam::sphSolver::seed
         << "    water volume " << S.waterVolume
         << (nDims == 2 ? " m^2 (per unit depth)" : " m^3")
         << ", height " << H << " m" << nl
-        << "    fluid particles " << nFluidInitial_ << ", mass " << latticeMass
+        << "    fluid particles " << count_.seeded << ", mass " << latticeMass
         << ", rho0 x water volume " << waterMass << ", mass error "
         << 100*(latticeMass - waterMass)/waterMass << " %" << nl
         << "    boundary particles " << boundary.size() << " in " << nLayers_

@@ -54,8 +54,7 @@ void Foam::sphSolver::write()
     state.add("writeOrigin", writeOrigin_);
     state.add("c0", s.eos.c0());
     state.add("particleMass", s.boundary.m.empty() ? 0 : s.boundary.m[0]);
-    state.add("nFluidInitial", nFluidInitial_);
-    state.add("nLost", nLost_);
+    count_.write(state);
     state.add("nBoundary", nParticles(s.boundary));
     if (wallMotion_)
     {
