@@ -5,161 +5,10 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphInteraction.H"
-#include "sphFluidRates.H"
+#include "sphPairLoop.H"
 #include "sphFluidNeighbours.H"
 #include "sphKernelTypes.H"
-#include "sphSpsStress.H"
 #include "ListOps.H"
-
-namespace Foam
-{
-namespace sphInteraction
-{
-
-// The chain that settles one model per link, ending in fluidRates
-
-template
-<
-    class Kernel, class Pressure, class Viscosity, class Diffusion,
-    bool Xsph, bool Corrected, label Dims
->
-void withShifting
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    const Diffusion& diff, sphRates& rates
-)
-{
-    if (s.models.shifting.active())
-        fluidRates
-        <
-            Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, Dims, true
-        >(s, K, visc, diff, rates);
-    else
-        fluidRates
-        <
-            Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, Dims, false
-        >(s, K, visc, diff, rates);
-}
-
-
-template
-<
-    class Kernel, class Pressure, class Viscosity, class Diffusion,
-    bool Xsph, bool Corrected
->
-void withDims
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    const Diffusion& diff, sphRates& rates
-)
-{
-    // A 2D case with any other empty direction takes the 3D loop
-    if (s.nDims == 2 && s.emptyDir == 2)
-        withShifting<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 2>
-            (s, K, visc, diff, rates);
-    else
-        withShifting<Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, 3>
-            (s, K, visc, diff, rates);
-}
-
-
-template<class Kernel, class Pressure, class Viscosity, class Diffusion>
-void withSwitches
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    const Diffusion& diff, sphRates& rates
-)
-{
-    const bool xsph = s.models.xsphEpsilon > 0;
-    const bool kgc = s.models.kernelCorrection.active();
-    if (xsph && kgc)
-        withDims<Kernel, Pressure, Viscosity, Diffusion, true, true>
-            (s, K, visc, diff, rates);
-    else if (xsph)
-        withDims<Kernel, Pressure, Viscosity, Diffusion, true, false>
-            (s, K, visc, diff, rates);
-    else if (kgc)
-        withDims<Kernel, Pressure, Viscosity, Diffusion, false, true>
-            (s, K, visc, diff, rates);
-    else
-        withDims<Kernel, Pressure, Viscosity, Diffusion, false, false>
-            (s, K, visc, diff, rates);
-}
-
-
-template<class Kernel, class Pressure, class Viscosity>
-void withDiffusion
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    sphRates& rates
-)
-{
-    const densityDiffusionModel& model = s.models.diffusion;
-    const scalar coef = 2*model.delta*s.h*s.eos.c0();
-    const scalar eta2 = 0.01*s.h*s.h;
-    switch (model.type)
-    {
-        case densityDiffusionModel::model::molteni:
-        {
-            const sphPair::molteniDiffusion diff{coef, eta2};
-            withSwitches<Kernel, Pressure>(s, K, visc, diff, rates);
-            break;
-        }
-        case densityDiffusionModel::model::fourtakas:
-        {
-            sphPair::fourtakasDiffusion diff;
-            diff.coef = coef;
-            diff.eta2 = eta2;
-            const vector rho0g = s.eos.rho0()*s.g;
-            diff.rho0gx = rho0g.x();
-            diff.rho0gy = rho0g.y();
-            diff.rho0gz = rho0g.z();
-            diff.setSeries(s.params.gamma);
-            withSwitches<Kernel, Pressure>(s, K, visc, diff, rates);
-            break;
-        }
-        case densityDiffusionModel::model::none:
-        {
-            withSwitches<Kernel, Pressure>
-            (
-                s, K, visc, sphPair::noDiffusion(), rates
-            );
-            break;
-        }
-    }
-}
-
-
-template<class Kernel, class Pressure>
-void withViscosity(const sphSystem& s, const Kernel& K, sphRates& rates)
-{
-    const viscosityModel& model = s.models.viscosity;
-    const scalar eta2 = 0.01*s.h*s.h;
-    if (model.type == viscosityModel::model::laminar && model.sps)
-    {
-        sphSpsStress::update(s, rates.spsStress);
-        rates.fluidArrays.setStress(rates.spsStress);
-        const sphPair::laminarSpsViscosity visc
-        {
-            {4*model.nu, s.h, eta2}
-        };
-        withDiffusion<Kernel, Pressure>(s, K, visc, rates);
-    }
-    else if (model.type == viscosityModel::model::laminar)
-    {
-        const sphPair::laminarViscosity visc{4*model.nu, s.h, eta2};
-        withDiffusion<Kernel, Pressure>(s, K, visc, rates);
-    }
-    else
-    {
-        const sphPair::artificialViscosity visc{model.alpha, s.h, eta2};
-        withDiffusion<Kernel, Pressure>(s, K, visc, rates);
-    }
-}
-
-
-} // End namespace sphInteraction
-} // End namespace Foam
 
 
 void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
@@ -174,13 +23,14 @@ void Foam::sphInteraction::computeRates(const sphSystem& s, sphRates& rates)
         [&](const auto& K)
         {
             using Kernel = std::decay_t<decltype(K)>;
-            if (s.models.momentum.type == momentumForm::form::symmetric)
+            // A 2D case with any other empty direction takes the 3D loop
+            if (s.nDims == 2 && s.emptyDir == 2)
             {
-                withViscosity<Kernel, sphPair::symmetricPressure>(s, K, rates);
+                fluidRatesFor<Kernel, 2>(s, K, rates);
             }
             else
             {
-                withViscosity<Kernel, sphPair::asymmetricPressure>(s, K, rates);
+                fluidRatesFor<Kernel, 3>(s, K, rates);
             }
         }
     );
