@@ -666,10 +666,34 @@ TEST_CASE("the symplectic scheme converges at second order", "[time]")
 }
 
 
+//- y and z of a vector swapped: the block in the x-z plane, whose system
+//  takes the pair loop's 3D instantiation
+vector swapYZ(const vector& v)
+{
+    return vector(v.x(), v.z(), v.y());
+}
+
+void swapYZ(vectorField& f)
+{
+    for (vector& v : f)
+    {
+        v = swapYZ(v);
+    }
+}
+
+
 TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[threads]")
 {
+    // Every instantiation of the pair loop: each kernel, pressure form,
+    // viscosity, diffusion, XSPH on and off, gradient correction on and
+    // off, shifting on and off, in the 2D (x-y) and the 3D loop (the same
+    // block in the x-z plane), next to still and to moving walls (the
+    // boundary block's two forms), with both boundary treatments
     const dictionary transport(sphTest::parse("nu 1e-6;"));
     label combinations = 0;
+    for (const bool moving : {false, true})
+    for (const bool xz : {false, true})
+    for (const word shifting : {"0", "2"})
     for (const word kernel : {"wendlandC2", "cubicSpline"})
     for (const word momentum : {"symmetric", "asymmetric"})
     for (const word viscosity : {"artificial", "laminar", "laminar; sps on"})
@@ -684,7 +708,8 @@ TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[thread
               + "; viscosity " + viscosity + "; densityDiffusion " + diffusion
               + "; xsphEpsilon " + xsph + "; kernelGradientCorrection " + kgc
               + "; boundary " + boundary + "; wallViscosityFactor "
-              + (combinations % 2 ? "0.5" : "1") + ";"
+              + (combinations % 2 ? "0.5" : "1") + "; shiftingCoefficient "
+              + shifting + ";"
         );
         const dictionary dict(sphTest::settings(entries));
         const sphParameters params(dict, &transport);
@@ -699,8 +724,26 @@ TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[thread
                     vector(rnd.sample01<scalar>() - 0.5, rnd.sample01<scalar>() - 0.5, 0);
                 block.fluid.rho[i] = rho0*(1 + 0.01*rnd.sample01<scalar>());
             }
-            autoPtr<sphSystem> s =
-                makeSystem(params, std::move(block), vector(0, -9.81, 0));
+            vector g(0, -9.81, 0);
+            if (moving)
+            {
+                block.boundary.uWall.setSize
+                (
+                    block.boundary.size(), vector(0.05, 0, 0)
+                );
+            }
+            if (xz)
+            {
+                swapYZ(block.fluid.r);
+                swapYZ(block.fluid.u);
+                swapYZ(block.boundary.r);
+                swapYZ(block.boundary.wallPoint);
+                block.box =
+                    boundBox(swapYZ(block.box.min()), swapYZ(block.box.max()));
+                g = swapYZ(g);
+            }
+            autoPtr<sphSystem> s = makeSystem(params, std::move(block), g);
+            REQUIRE(s->emptyDir == (xz ? 1 : 2));
             omp_set_num_threads(nThreads);
             s->prepare();
             s->computeRates(rates[nThreads - 1]);
@@ -721,10 +764,14 @@ TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[thread
             finite = finite && std::isfinite(a.dudt[i].x())
                 && std::isfinite(a.drhodtFluid[i]);
         }
-        INFO(entries);
+        INFO
+        (
+            entries << (xz ? " (x-z plane, the 3D loop)" : "")
+         << (moving ? " (moving walls)" : "")
+        );
         CHECK(same);
         CHECK(finite);
         ++combinations;
     }
-    CHECK(combinations == 432);
+    CHECK(combinations == 3456);
 }
