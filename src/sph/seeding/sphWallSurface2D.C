@@ -25,26 +25,41 @@ struct wallSegment
 }
 
 
-void Foam::sphWallSurface::followLines
+namespace Foam
+{
+namespace
+{
+
+//- The normal on the right of a segment from a to b, in the lattice plane
+//  of directions u and v
+vector rightNormal
+(
+    const point& a,
+    const point& b,
+    const direction u,
+    const direction v
+)
+{
+    vector n(Zero);
+    n[u] = b[v] - a[v];
+    n[v] = a[u] - b[u];
+    return normalised(n);
+}
+
+
+//- Every rank's wall faces of a 2D case as segments in the lattice plane
+//  (at plane along emptyDir), the fluid on their left, ordered by their
+//  points; none if every wall runs along the lattice
+List<wallSegment> gatherSegments
 (
     const polyMesh& mesh,
-    const meshSearch& search,
+    const boolList& wallPatches,
     const label emptyDir,
-    const scalar plane,
-    const scalar dx,
-    const label nLayers
+    const scalar plane
 )
 {
     const direction u = (emptyDir + 1) % 3;
     const direction v = (emptyDir + 2) % 3;
-    // The normal on the right of a segment, in the lattice plane
-    auto rightNormal = [&](const point& a, const point& b) -> vector
-    {
-        vector n(Zero);
-        n[u] = b[v] - a[v];
-        n[v] = a[u] - b[u];
-        return normalised(n);
-    };
 
     // This rank's wall faces as segments: each face spans the empty
     // direction, its points on the front side are the segment's ends
@@ -54,7 +69,7 @@ void Foam::sphWallSurface::followLines
     bool anyInclined = false;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
-        if (!wallPatches_[pp.index()])
+        if (!wallPatches[pp.index()])
         {
             continue;
         }
@@ -82,18 +97,18 @@ void Foam::sphWallSurface::followLines
             vector area(mesh.faceAreas()[facei]);
             area[emptyDir] = 0;
             wallSegment s{ends[0], ends[1], pp.index()};
-            if ((rightNormal(s.a, s.b) & area) < 0)
+            if ((rightNormal(s.a, s.b, u, v) & area) < 0)
             {
                 std::swap(s.a, s.b);
             }
-            anyInclined = anyInclined || !alongLattice(rightNormal(s.a, s.b));
+            anyInclined = anyInclined || !sphWallSurface::alongLattice(rightNormal(s.a, s.b, u, v));
             mine.append(s);
         }
     }
     // Walls all along the lattice (boxes): nothing to gather or place
     if (!returnReduce(anyInclined, orOp<bool>()))
     {
-        return;
+        return List<wallSegment>();
     }
 
     // Every rank's, ordered by their points (the same on any number of
@@ -129,15 +144,28 @@ void Foam::sphWallSurface::followLines
             return before(x.a, y.a) || (x.a == y.a && before(x.b, y.b));
         }
     );
-    const label nSegs = segs.size();
-    List<vector> normal(nSegs);
-    List<bool> inclined(nSegs);
-    forAll(segs, s)
-    {
-        normal[s] = rightNormal(segs[s].a, segs[s].b);
-        inclined[s] = !alongLattice(normal[s]);
-    }
+    return segs;
+}
 
+
+//- The pieces: chains of consecutive inclined segments in the lattice
+//  plane of directions u and v (next and prev of each segment in its
+//  piece, -1 for none; pieceOf each segment's piece, -1 along the
+//  lattice; closed: whether a piece is a loop)
+void chainPieces
+(
+    const List<wallSegment>& segs,
+    const direction u,
+    const direction v,
+    const List<vector>& normal,
+    const List<bool>& inclined,
+    labelList& next,
+    labelList& prev,
+    labelList& pieceOf,
+    DynamicList<labelList>& pieces,
+    DynamicList<bool>& closed
+)
+{
     // Consecutive inclined segments that turn by at most maxTurn belong
     // to one piece
     typedef std::pair<scalar, scalar> key;
@@ -147,11 +175,10 @@ void Foam::sphWallSurface::followLines
     {
         startsAt.emplace(keyOf(segs[s].a), s);
     }
-    const scalar cosMaxTurn = std::cos(degToRad(maxTurn));
-    next_.setSize(nSegs, -1);
-    prev_.setSize(nSegs, -1);
-    labelList& next = next_;
-    labelList& prev = prev_;
+    const scalar cosMaxTurn = std::cos(degToRad(sphWallSurface::maxTurn));
+    const label nSegs = segs.size();
+    next.setSize(nSegs, -1);
+    prev.setSize(nSegs, -1);
     forAll(segs, s)
     {
         const auto iter = startsAt.find(keyOf(segs[s].b));
@@ -170,10 +197,7 @@ void Foam::sphWallSurface::followLines
             prev[t] = s;
         }
     }
-    pieceOf_.setSize(nSegs, -1);
-    labelList& pieceOf = pieceOf_;
-    DynamicList<labelList> pieces;
-    DynamicList<bool> closed;
+    pieceOf.setSize(nSegs, -1);
     auto walk = [&](const label first)
     {
         DynamicList<label> chain;
@@ -202,18 +226,29 @@ void Foam::sphWallSurface::followLines
             walk(s);
         }
     }
-    if (pieces.empty())
-    {
-        return;
-    }
+}
 
+
+//- Candidate particles: each piece sampled at a spacing near dx, nLayers
+//  of them under each sample; their wall points, pieces, patches and
+//  depths
+void samplePieces
+(
+    const List<wallSegment>& segs,
+    const List<vector>& normal,
+    const UList<labelList>& pieces,
+    const UList<bool>& closed,
+    const scalar dx,
+    const label nLayers,
+    DynamicList<point>& cand,
+    DynamicList<point>& candWall,
+    DynamicList<label>& candPiece,
+    DynamicList<label>& candPatch,
+    DynamicList<scalar>& candDepth
+)
+{
     // Each piece sampled at a spacing near dx, with nLayers under each
     // sample along the normal interpolated between the joints' bisectors
-    DynamicList<point> cand;
-    DynamicList<point> candWall;
-    DynamicList<label> candPiece;
-    DynamicList<label> candPatch;
-    DynamicList<scalar> candDepth;
     forAll(pieces, piecei)
     {
         const labelList& chain = pieces[piecei];
@@ -264,6 +299,63 @@ void Foam::sphWallSurface::followLines
             }
         }
     }
+}
+
+} // End anonymous namespace
+} // End namespace Foam
+
+
+void Foam::sphWallSurface::followLines
+(
+    const polyMesh& mesh,
+    const meshSearch& search,
+    const label emptyDir,
+    const scalar plane,
+    const scalar dx,
+    const label nLayers
+)
+{
+    const List<wallSegment> segs
+    (
+        gatherSegments(mesh, wallPatches_, emptyDir, plane)
+    );
+    if (segs.empty())
+    {
+        return;
+    }
+    const direction u = (emptyDir + 1) % 3;
+    const direction v = (emptyDir + 2) % 3;
+    const label nSegs = segs.size();
+    List<vector> normal(nSegs);
+    List<bool> inclined(nSegs);
+    forAll(segs, s)
+    {
+        normal[s] = rightNormal(segs[s].a, segs[s].b, u, v);
+        inclined[s] = !alongLattice(normal[s]);
+    }
+
+    DynamicList<labelList> pieces;
+    DynamicList<bool> closed;
+    chainPieces
+    (
+        segs, u, v, normal, inclined, next_, prev_, pieceOf_, pieces, closed
+    );
+    if (pieces.empty())
+    {
+        return;
+    }
+    const labelList& pieceOf = pieceOf_;
+
+    DynamicList<point> cand;
+    DynamicList<point> candWall;
+    DynamicList<label> candPiece;
+    DynamicList<label> candPatch;
+    DynamicList<scalar> candDepth;
+    samplePieces
+    (
+        segs, normal, pieces, closed, dx, nLayers,
+        cand, candWall, candPiece, candPatch, candDepth
+    );
 
     // Kept where the nearest wall is the candidate's own piece, about as
     // far as its depth (not through a thin solid or past a convex one's

@@ -42,12 +42,20 @@ struct wallPlane
 }
 
 
-void Foam::sphWallSurface::followPlanes
+namespace Foam
+{
+namespace
+{
+
+//- Every rank's wall faces (their points from each face's smallest one,
+//  ordered by their points: the same on any number of ranks); false, and
+//  nothing gathered, if every wall runs along the lattice
+bool gatherFaces
 (
     const polyMesh& mesh,
-    const meshSearch& search,
-    const scalar dx,
-    const label nLayers
+    const boolList& wallPatches,
+    pointField& facePoints,
+    List<gatheredFace>& faces
 )
 {
     // This rank's wall faces, each from its smallest point on
@@ -57,7 +65,7 @@ void Foam::sphWallSurface::followPlanes
     bool anyInclined = false;
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
-        if (!wallPatches_[pp.index()])
+        if (!wallPatches[pp.index()])
         {
             continue;
         }
@@ -80,21 +88,21 @@ void Foam::sphWallSurface::followPlanes
             mySizes.append(f.size());
             myPatches.append(pp.index());
             anyInclined =
-                anyInclined || !alongLattice(mesh.faceAreas()[facei]);
+                anyInclined || !sphWallSurface::alongLattice(mesh.faceAreas()[facei]);
         }
     }
     // Walls all along the lattice (boxes): nothing to gather or place
     if (!returnReduce(anyInclined, orOp<bool>()))
     {
-        return;
+        return false;
     }
 
     // Every rank's, ordered by their points (the same on any number of
     // ranks: every face is on one rank)
-    const pointField facePoints(fromEveryRank<point>(myPoints));
+    facePoints = fromEveryRank<point>(myPoints);
     const labelList sizes(fromEveryRank<label>(mySizes));
     const labelList facePatches(fromEveryRank<label>(myPatches));
-    List<gatheredFace> faces(sizes.size());
+    faces.setSize(sizes.size());
     {
         label at = 0;
         forAll(faces, i)
@@ -120,7 +128,21 @@ void Foam::sphWallSurface::followPlanes
             return x.size < y.size;
         }
     );
+    return true;
+}
 
+
+//- The inclined faces grouped into planes (planeOfFace: -1 for a face
+//  along the lattice)
+void groupPlanes
+(
+    const List<gatheredFace>& faces,
+    const pointField& facePoints,
+    const scalar offsetTolerance,
+    DynamicList<wallPlane>& planes,
+    labelList& planeOfFace
+)
+{
     // Area vector (out of the fluid) and centre of each face
     const label nFaces = faces.size();
     List<vector> faceArea(nFaces, Zero);
@@ -139,14 +161,13 @@ void Foam::sphWallSurface::followPlanes
 
     // Inclined faces grouped into planes, each joining the first plane
     // whose normal and offset it shares
-    const scalar cosTurn = std::cos(degToRad(maxPlaneTurn));
-    const scalar offsetTolerance = 0.01*dx;
-    DynamicList<wallPlane> planes;
-    labelList planeOfFace(nFaces, -1);
+    const scalar cosTurn =
+        std::cos(degToRad(sphWallSurface::maxPlaneTurn));
+    planeOfFace.setSize(nFaces, -1);
     forAll(faces, fi)
     {
         const vector& A = faceArea[fi];
-        if (mag(A) < VSMALL || alongLattice(A))
+        if (mag(A) < VSMALL || sphWallSurface::alongLattice(A))
         {
             continue;
         }
@@ -178,16 +199,34 @@ void Foam::sphWallSurface::followPlanes
         P.magArea += mag(A);
         planeOfFace[fi] = pi;
     }
+}
 
+
+//- Each plane's normal N, axes e1 and e2 in it, offset along N and
+//  extent lo to hi along the axes
+void planeFrames
+(
+    const UList<wallPlane>& planes,
+    const List<gatheredFace>& faces,
+    const pointField& facePoints,
+    const labelList& planeOfFace,
+    List<vector>& N,
+    List<vector>& e1,
+    List<vector>& e2,
+    scalarList& offset,
+    List<vector2D>& lo,
+    List<vector2D>& hi
+)
+{
     // Each plane's axes: e1 the lattice axis most nearly in the plane,
     // made normal to it, e2 across; its extent along them
     const label nPlanes = planes.size();
-    List<vector> N(nPlanes);
-    List<vector> e1(nPlanes);
-    List<vector> e2(nPlanes);
-    scalarList offset(nPlanes);
-    List<vector2D> lo(nPlanes, vector2D(VGREAT, VGREAT));
-    List<vector2D> hi(nPlanes, vector2D(-VGREAT, -VGREAT));
+    N.setSize(nPlanes);
+    e1.setSize(nPlanes);
+    e2.setSize(nPlanes);
+    offset.setSize(nPlanes);
+    lo.setSize(nPlanes, vector2D(VGREAT, VGREAT));
+    hi.setSize(nPlanes, vector2D(-VGREAT, -VGREAT));
     forAll(planes, pi)
     {
         N[pi] = normalised(planes[pi].area);
@@ -220,6 +259,88 @@ void Foam::sphWallSurface::followPlanes
             hi[pi] = max(hi[pi], ab);
         }
     }
+}
+
+
+//- Candidate particles: each used plane sampled on a grid of spacing near
+//  dx, nLayers of them under each sample; their planes (as used numbers
+//  them) and depths
+void samplePlanes
+(
+    const labelList& used,
+    const List<vector>& N,
+    const List<vector>& e1,
+    const List<vector>& e2,
+    const scalarList& offset,
+    const List<vector2D>& lo,
+    const List<vector2D>& hi,
+    const scalar dx,
+    const label nLayers,
+    DynamicList<point>& cand,
+    DynamicList<label>& candPlane,
+    DynamicList<scalar>& candDepth
+)
+{
+    // Each plane sampled on a grid of spacing near dx, with nLayers under
+    // each sample along the normal
+    forAll(used, pi)
+    {
+        if (used[pi] < 0)
+        {
+            continue;
+        }
+        const vector2D L = hi[pi] - lo[pi];
+        const label na = max(label(1), label(std::round(L.x()/dx)));
+        const label nb = max(label(1), label(std::round(L.y()/dx)));
+        for (label i = 0; i < na; ++i)
+        for (label j = 0; j < nb; ++j)
+        {
+            const point w =
+                (lo[pi].x() + (i + 0.5)*L.x()/na)*e1[pi]
+              + (lo[pi].y() + (j + 0.5)*L.y()/nb)*e2[pi]
+              + offset[pi]*N[pi];
+            for (label k = 0; k < nLayers; ++k)
+            {
+                const scalar depth = (k + 0.5)*dx;
+                cand.append(w + depth*N[pi]);
+                candPlane.append(used[pi]);
+                candDepth.append(depth);
+            }
+        }
+    }
+}
+
+} // End anonymous namespace
+} // End namespace Foam
+
+
+void Foam::sphWallSurface::followPlanes
+(
+    const polyMesh& mesh,
+    const meshSearch& search,
+    const scalar dx,
+    const label nLayers
+)
+{
+    pointField facePoints;
+    List<gatheredFace> faces;
+    if (!gatherFaces(mesh, wallPatches_, facePoints, faces))
+    {
+        // Walls all along the lattice (boxes): nothing to place
+        return;
+    }
+    const scalar offsetTolerance = 0.01*dx;
+    DynamicList<wallPlane> planes;
+    labelList planeOfFace;
+    groupPlanes(faces, facePoints, offsetTolerance, planes, planeOfFace);
+    const label nPlanes = planes.size();
+    List<vector> N, e1, e2;
+    scalarList offset;
+    List<vector2D> lo, hi;
+    planeFrames
+    (
+        planes, faces, facePoints, planeOfFace, N, e1, e2, offset, lo, hi
+    );
 
     // Planes narrower than minPlaneWidth (the facets of a curved wall)
     // keep the lattice; the others are numbered in order
@@ -280,36 +401,14 @@ void Foam::sphWallSurface::followPlanes
     // from the wall
     reach2_ = 3*sqr((nLayers + 1)*dx);
 
-    // Each plane sampled on a grid of spacing near dx, with nLayers under
-    // each sample along the normal
     DynamicList<point> cand;
     DynamicList<label> candPlane;
     DynamicList<scalar> candDepth;
-    forAll(planes, pi)
-    {
-        if (used[pi] < 0)
-        {
-            continue;
-        }
-        const vector2D L = hi[pi] - lo[pi];
-        const label na = max(label(1), label(std::round(L.x()/dx)));
-        const label nb = max(label(1), label(std::round(L.y()/dx)));
-        for (label i = 0; i < na; ++i)
-        for (label j = 0; j < nb; ++j)
-        {
-            const point w =
-                (lo[pi].x() + (i + 0.5)*L.x()/na)*e1[pi]
-              + (lo[pi].y() + (j + 0.5)*L.y()/nb)*e2[pi]
-              + offset[pi]*N[pi];
-            for (label k = 0; k < nLayers; ++k)
-            {
-                const scalar depth = (k + 0.5)*dx;
-                cand.append(w + depth*N[pi]);
-                candPlane.append(used[pi]);
-                candDepth.append(depth);
-            }
-        }
-    }
+    samplePlanes
+    (
+        used, N, e1, e2, offset, lo, hi, dx, nLayers,
+        cand, candPlane, candDepth
+    );
 
     // Kept where the nearest wall point is the foot of the candidate on
     // its own plane (not past the plane's edge, not through a thin solid)
