@@ -218,18 +218,21 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
     }
 
     std::vector<double> v(local);
-    auto component = [&](const double* sphParticleArrays::* member, int d, int stride)
+    // Component d of the values(set) of every set, stride per particle
+    auto component = [&](auto&& values, int d, int stride)
     {
         std::size_t k = 0;
         for (const auto& s : sets)
         {
-            for (std::size_t i = 0; i < s.n; ++i) v[k++] = (s.*member)[stride*i + d];
+            const double* x = values(s);
+            for (std::size_t i = 0; i < s.n; ++i) v[k++] = x[stride*i + d];
         }
         return v;
     };
-    writeDataset(group, "x", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 0, 3), where);
-    writeDataset(group, "y", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 1, 3), where);
-    writeDataset(group, "z", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::position, 2, 3), where);
+    auto position = [](const sphParticleArrays& s) { return s.position; };
+    writeDataset(group, "x", H5T_NATIVE_DOUBLE, component(position, 0, 3), where);
+    writeDataset(group, "y", H5T_NATIVE_DOUBLE, component(position, 1, 3), where);
+    writeDataset(group, "z", H5T_NATIVE_DOUBLE, component(position, 2, 3), where);
     // The positions once more as rows (x y z): what the .xmf's XYZ geometry
     // reads, the one ParaView's Xdmf3 readers take (with X_Y_Z they read
     // no points)
@@ -242,12 +245,28 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
         }
         writeDataset(group, "xyz", H5T_NATIVE_DOUBLE, xyz, where, 3);
     }
-    writeDataset(group, "Ux", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 0, 3), where);
-    writeDataset(group, "Uy", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 1, 3), where);
-    writeDataset(group, "Uz", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::U, 2, 3), where);
-    writeDataset(group, "p", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::p, 0, 1), where);
-    writeDataset(group, "rho", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::rho, 0, 1), where);
-    writeDataset(group, "mass", H5T_NATIVE_DOUBLE, component(&sphParticleArrays::mass, 0, 1), where);
+    // The arrays the field table shows: a vector as its components
+    // (U as Ux, Uy, Uz, H5Part's names), a scalar as itself
+    for (std::size_t f = 0; sets.size() && f < sets[0].fields.size(); ++f)
+    {
+        const sphParticleArray& field = sets[0].fields[f];
+        auto values = [f](const sphParticleArrays& s)
+        {
+            return s.fields[f].values;
+        };
+        if (field.nComponents == 1)
+        {
+            writeDataset(group, field.name.c_str(), H5T_NATIVE_DOUBLE, component(values, 0, 1), where);
+        }
+        else
+        {
+            const char* axes = "xyz";
+            for (int d = 0; d < field.nComponents; ++d)
+            {
+                writeDataset(group, (field.name + axes[d]).c_str(), H5T_NATIVE_DOUBLE, component(values, d, field.nComponents), where);
+            }
+        }
+    }
 
     std::vector<int> ids(local), types(local);
     std::size_t k = 0;
@@ -311,9 +330,29 @@ void Foam::sphH5PartWriter::writeXdmf
 (
     const std::string& xmfPath,
     const std::string& h5File,
-    const std::vector<sphSeriesEntry>& steps
+    const std::vector<sphSeriesEntry>& steps,
+    const std::vector<sphParticleArray>& fields
 )
 {
+    // The datasets appendStep writes: the shown arrays (a vector as its
+    // components), id and type
+    std::vector<std::string> names;
+    for (const sphParticleArray& f : fields)
+    {
+        if (f.nComponents == 1)
+        {
+            names.push_back(f.name);
+        }
+        else
+        {
+            for (int d = 0; d < f.nComponents; ++d)
+            {
+                names.push_back(f.name + "xyz"[d]);
+            }
+        }
+    }
+    names.push_back("id");
+    names.push_back("type");
     writeAtomically(xmfPath, [&](std::ostream& os)
     {
         os  << "<?xml version=\"1.0\" ?>\n"
@@ -341,14 +380,9 @@ void Foam::sphH5PartWriter::writeXdmf
                 << " NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
                 << h5File << ":/" << s.file << "/xyz</DataItem>\n"
                 << "    </Geometry>\n";
-            for
-            (
-                const char* name
-              : {"p", "rho", "mass", "Ux", "Uy", "Uz", "id", "type"}
-            )
+            for (const std::string& name : names)
             {
-                const bool integer =
-                    std::string(name) == "id" || std::string(name) == "type";
+                const bool integer = name == "id" || name == "type";
                 os  << "    <Attribute Name=\"" << name << "\""
                     << " AttributeType=\"Scalar\" Center=\"Node\">\n";
                 item(name, integer ? "Int" : "Float");

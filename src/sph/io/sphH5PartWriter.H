@@ -74,12 +74,14 @@ namespace sphH5PartWriter
         const double keepUntil
     );
 
-    //- Write the XDMF description of the steps of h5File
+    //- Write the XDMF description of the steps of h5File, whose sets
+    //  carry the arrays fields (their names and components)
     void writeXdmf
     (
         const std::string& xmfPath,
         const std::string& h5File,
-        const std::vector<sphSeriesEntry>& steps
+        const std::vector<sphSeriesEntry>& steps,
+        const std::vector<sphParticleArray>& fields
     );
 }
 }

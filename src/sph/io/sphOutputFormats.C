@@ -19,18 +19,45 @@ namespace
 
 Foam::sphParticleArrays arrays(const Foam::sphParticles& s, const int type)
 {
-    static_assert(sizeof(Foam::label) == sizeof(int), "32-bit labels");
-    return Foam::sphParticleArrays
+    using namespace Foam;
+    static_assert(sizeof(label) == sizeof(int), "32-bit labels");
+    sphParticleArrays a
     {
         std::size_t(s.size()),
         reinterpret_cast<const double*>(s.r.cdata()),
-        reinterpret_cast<const double*>(s.u.cdata()),
-        s.p.cdata(),
-        s.rho.cdata(),
-        s.m.cdata(),
+        {},
         s.id.cdata(),
         type
     };
+    sphParticles::forEachField
+    (
+        [&](const sphParticles::fieldInfo& f, const auto& values)
+        {
+            typedef typename std::decay_t<decltype(values)>::value_type Type;
+            if constexpr (std::is_floating_point<Type>::value)
+            {
+                if (f.is(sphParticles::shown))
+                {
+                    a.fields.push_back({f.name, 1, values.cdata()});
+                }
+            }
+            else if constexpr (std::is_same<Type, vector>::value)
+            {
+                if (f.is(sphParticles::shown))
+                {
+                    a.fields.push_back
+                    (
+                        {
+                            f.name, 3,
+                            reinterpret_cast<const double*>(values.cdata())
+                        }
+                    );
+                }
+            }
+        },
+        s
+    );
+    return a;
 }
 
 }
@@ -157,7 +184,10 @@ Foam::string Foam::sphOutputFormats::writeVtk
                         name + "/processor" + Foam::name(proci) + ".vtp"
                     );
                 }
-                sphVTKWriter::writePvtp(dir/file, pieces);
+                sphVTKWriter::writePvtp
+                (
+                    dir/file, pieces, arrays(fluid, 0).fields
+                );
             }
         }
         else
@@ -236,7 +266,8 @@ Foam::string Foam::sphOutputFormats::writeHdf5
             h5Steps_.push_back(step);
             sphH5PartWriter::writeXdmf
             (
-                time_.globalPath()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_
+                time_.globalPath()/"sphFoam.xmf", "sphFoam.h5part", h5Steps_,
+                sets[0].fields
             );
         }
     }

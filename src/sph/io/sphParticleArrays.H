@@ -8,7 +8,9 @@ Struct
 
 Description
     Plain views of a set of particles for the VTK and HDF5 writers, which
-    are compiled against those libraries without OpenFOAM's containers.
+    are compiled against those libraries without OpenFOAM's containers:
+    the positions and ids, and the arrays the particle field table shows,
+    by name.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,16 +24,23 @@ Description
 namespace Foam
 {
 
+//- One per-particle array: its name, components per particle and its
+//  values (nComponents per particle in turn)
+struct sphParticleArray
+{
+    std::string name;
+    int nComponents;
+    const double* values;
+};
+
 struct sphParticleArrays
 {
     //- Number of particles
     std::size_t n;
-    //- 3n coordinates and velocities (x, y, z of each particle in turn)
+    //- 3n coordinates (x, y, z of each particle in turn)
     const double* position;
-    const double* U;
-    const double* p;
-    const double* rho;
-    const double* mass;
+    //- The arrays the particle field table shows (sphParticles::shown)
+    std::vector<sphParticleArray> fields;
     const int* id;
     //- 0: fluid, 1: boundary
     int type;

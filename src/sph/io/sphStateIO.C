@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphStateIO.H"
+#include <type_traits>
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "IOdictionary.H"
@@ -144,13 +145,23 @@ Foam::label Foam::sphStateIO::writeCloud
 
     cloud.write();
 
-    writeField(cloudFieldIO(mesh, cloudName, "position"), fluid.r);
-    writeField(cloudFieldIO(mesh, cloudName, "U"), fluid.u);
-    writeField(cloudFieldIO(mesh, cloudName, "UPrev"), fluid.uPrev);
-    writeField(cloudFieldIO(mesh, cloudName, "rho"), fluid.rho);
-    writeField(cloudFieldIO(mesh, cloudName, "rhoPrev"), fluid.rhoPrev);
-    writeField(cloudFieldIO(mesh, cloudName, "p"), fluid.p);
-    writeField(cloudFieldIO(mesh, cloudName, "mass"), fluid.m);
+    // The arrays the field table writes, under their cloud names
+    sphParticles::forEachField
+    (
+        [&](const sphParticles::fieldInfo& f, const auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            // (the flags of halo are no field OpenFOAM writes)
+            if constexpr (!std::is_same<Type, char>::value)
+            {
+                if (f.is(sphParticles::written))
+                {
+                    writeField(cloudFieldIO(mesh, cloudName, f.name), a);
+                }
+            }
+        },
+        fluid
+    );
 
     return nMoved;
 }
@@ -195,12 +206,29 @@ void Foam::sphStateIO::readCloud
     }
     fluid.setSize(n);
     fluid.r = r;
-    fluid.u = readField<vector>(cloudFieldIO(mesh, cloudName, "U"), n);
-    fluid.uPrev = readField<vector>(cloudFieldIO(mesh, cloudName, "UPrev"), n);
-    fluid.rho = readField<scalar>(cloudFieldIO(mesh, cloudName, "rho"), n);
-    fluid.rhoPrev =
-        readField<scalar>(cloudFieldIO(mesh, cloudName, "rhoPrev"), n);
-    fluid.m = readField<scalar>(cloudFieldIO(mesh, cloudName, "mass"), n);
+    // The arrays the field table restarts from (position read above), and
+    // the cloud particles' own ids
+    sphParticles::forEachField
+    (
+        [&](const sphParticles::fieldInfo& f, auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            if constexpr (!std::is_same<Type, char>::value)
+            {
+                const bool read =
+                    static_cast<const void*>(&a)
+                 != static_cast<const void*>(&fluid.r);
+                if (f.is(sphParticles::restarts) && read)
+                {
+                    a = readField<Type>
+                    (
+                        cloudFieldIO(mesh, cloudName, f.name), n
+                    );
+                }
+            }
+        },
+        fluid
+    );
     fluid.id = readField<label>(cloudFieldIO(mesh, cloudName, "origId"), n);
 }
 

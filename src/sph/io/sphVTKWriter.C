@@ -8,6 +8,7 @@
 #include "atomicTextFile.H"
 
 #include <vtkCellArray.h>
+#include <array>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -25,18 +26,19 @@
 namespace
 {
 
-template<class ArrayType, class Value>
+//- The array of every set given by values(set), as one VTK array
+template<class ArrayType, class Values>
 void addArray
 (
     vtkPolyData* pd,
-    const char* name,
+    const std::string& name,
     const int nComp,
     const std::vector<Foam::sphParticleArrays>& sets,
-    const Value* Foam::sphParticleArrays::* member
+    Values&& values
 )
 {
     vtkNew<ArrayType> a;
-    a->SetName(name);
+    a->SetName(name.c_str());
     a->SetNumberOfComponents(nComp);
     std::size_t total = 0;
     for (const auto& s : sets) total += s.n;
@@ -44,7 +46,7 @@ void addArray
     std::size_t k = 0;
     for (const auto& s : sets)
     {
-        const Value* v = s.*member;
+        const auto* v = values(s);
         for (std::size_t i = 0; i < s.n*nComp; ++i)
         {
             a->SetValue(k++, v[i]);
@@ -89,11 +91,19 @@ void Foam::sphVTKWriter::writeVtp
     pd->SetPoints(points);
     pd->SetVerts(vertices);
     pd->GetPointData()->AddArray(type);
-    addArray<vtkIntArray>(pd, "id", 1, sets, &sphParticleArrays::id);
-    addArray<vtkDoubleArray>(pd, "U", 3, sets, &sphParticleArrays::U);
-    addArray<vtkDoubleArray>(pd, "p", 1, sets, &sphParticleArrays::p);
-    addArray<vtkDoubleArray>(pd, "rho", 1, sets, &sphParticleArrays::rho);
-    addArray<vtkDoubleArray>(pd, "mass", 1, sets, &sphParticleArrays::mass);
+    addArray<vtkIntArray>
+    (
+        pd, "id", 1, sets, [](const sphParticleArrays& s) { return s.id; }
+    );
+    // The arrays the field table shows, the same in every set
+    for (std::size_t f = 0; sets.size() && f < sets[0].fields.size(); ++f)
+    {
+        addArray<vtkDoubleArray>
+        (
+            pd, sets[0].fields[f].name, sets[0].fields[f].nComponents, sets,
+            [f](const sphParticleArrays& s) { return s.fields[f].values; }
+        );
+    }
 
     vtkNew<vtkDoubleArray> timeValue;
     timeValue->SetName("TimeValue");
@@ -116,19 +126,20 @@ void Foam::sphVTKWriter::writeVtp
 void Foam::sphVTKWriter::writePvtp
 (
     const std::string& path,
-    const std::vector<std::string>& pieces
+    const std::vector<std::string>& pieces,
+    const std::vector<sphParticleArray>& fields
 )
 {
     // The arrays of writeVtp, by name, VTK type and components
-    static const char* const arrays[][3] =
+    std::vector<std::array<std::string, 3>> arrays
     {
         {"type", "Int32", "1"},
-        {"id", "Int32", "1"},
-        {"U", "Float64", "3"},
-        {"p", "Float64", "1"},
-        {"rho", "Float64", "1"},
-        {"mass", "Float64", "1"}
+        {"id", "Int32", "1"}
     };
+    for (const sphParticleArray& f : fields)
+    {
+        arrays.push_back({f.name, "Float64", std::to_string(f.nComponents)});
+    }
     writeAtomically(path, [&](std::ostream& os)
     {
         os  << "<?xml version=\"1.0\"?>\n"

@@ -36,11 +36,13 @@ namespace sphVTKWriter
     );
 
     //- Write the parallel PolyData file (.pvtp) of pieces written by
-    //  writeVtp (file names relative to the .pvtp)
+    //  writeVtp (file names relative to the .pvtp), whose sets carry the
+    //  arrays fields (their names and components)
     void writePvtp
     (
         const std::string& path,
-        const std::vector<std::string>& pieces
+        const std::vector<std::string>& pieces,
+        const std::vector<sphParticleArray>& fields
     );
 
     //- Write a ParaView collection (.pvd) of the series

@@ -41,7 +41,8 @@ void forCellsAround
 }
 
 
-//- Send particles idx of s (the state that travels)
+//- Send particles idx of s: the arrays the field table says travel, in
+//  its order
 void writeParticles
 (
     Ostream& os,
@@ -49,33 +50,57 @@ void writeParticles
     const labelUList& idx
 )
 {
-    os  << vectorField(UIndirectList<vector>(s.r, idx))
-        << vectorField(UIndirectList<vector>(s.u, idx))
-        << vectorField(UIndirectList<vector>(s.uPrev, idx))
-        << scalarField(UIndirectList<scalar>(s.rho, idx))
-        << scalarField(UIndirectList<scalar>(s.rhoPrev, idx))
-        << scalarField(UIndirectList<scalar>(s.m, idx))
-        << labelList(UIndirectList<label>(s.id, idx));
+    sphParticles::forEachField
+    (
+        [&](const sphParticles::fieldInfo& f, const auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            if (f.is(sphParticles::travels))
+            {
+                os << List<Type>(UIndirectList<Type>(a, idx));
+            }
+        },
+        s
+    );
 }
 
 
-//- The state of particles as it travels
-struct travelling
+//- The travelling arrays of particles as they arrive (the other arrays
+//  left empty)
+sphParticles readParticles(Istream& is)
 {
-    vectorField r, u, uPrev;
-    scalarField rho, rhoPrev, m;
-    labelList id;
-
-    explicit travelling(Istream& is)
-    :
-        r(is), u(is), uPrev(is), rho(is), rhoPrev(is), m(is), id(is)
-    {}
-};
+    sphParticles t;
+    sphParticles::forEachField
+    (
+        [&](const sphParticles::fieldInfo& f, auto& a)
+        {
+            if (f.is(sphParticles::travels))
+            {
+                is >> a;
+            }
+        },
+        t
+    );
+    return t;
+}
 
 
 //- Bytes of one particle's state on the wire
-constexpr double particleBytes =
-    3*sizeof(vector) + 3*sizeof(scalar) + sizeof(label);
+double particleBytes()
+{
+    sphParticles none;
+    double bytes = 0;
+    sphParticles::forEachField
+    (
+        [&](const sphParticles::fieldInfo& f, const auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            bytes += f.is(sphParticles::travels) ? sizeof(Type) : 0;
+        },
+        none
+    );
+    return bytes;
+}
 
 
 //- The particles of from listed per rank, into the buffers (sent by
@@ -94,7 +119,7 @@ double send
         {
             UOPstream os(proci, buffers);
             writeParticles(os, from, sendIdx[proci]);
-            bytes += particleBytes*sendIdx[proci].size();
+            bytes += particleBytes()*sendIdx[proci].size();
         }
     }
     return bytes;
@@ -111,14 +136,14 @@ void receive
     const bool halo
 )
 {
-    PtrList<travelling> arrived(recvSizes.size());
+    PtrList<sphParticles> arrived(recvSizes.size());
     label n = s.size();
     forAll(recvSizes, proci)
     {
         if (proci != Pstream::myProcNo() && recvSizes[proci])
         {
             UIPstream is(proci, buffers);
-            arrived.set(proci, new travelling(is));
+            arrived.set(proci, new sphParticles(readParticles(is)));
             n += arrived[proci].r.size();
         }
     }
@@ -130,20 +155,28 @@ void receive
         {
             continue;
         }
-        const travelling& t = arrived[proci];
-        forAll(t.r, k)
+        const sphParticles& t = arrived[proci];
+        const label nt = t.r.size();
+        sphParticles::forEachField
+        (
+            [&](const sphParticles::fieldInfo& f, auto& to, const auto& from)
+            {
+                if (f.is(sphParticles::travels))
+                {
+                    for (label k = 0; k < nt; ++k)
+                    {
+                        to[i + k] = from[k];
+                    }
+                }
+            },
+            s, t
+        );
+        for (label k = 0; k < nt; ++k)
         {
-            s.r[i] = t.r[k];
-            s.u[i] = t.u[k];
-            s.uPrev[i] = t.uPrev[k];
-            s.rho[i] = t.rho[k];
-            s.rhoPrev[i] = t.rhoPrev[k];
-            s.m[i] = t.m[k];
-            s.id[i] = t.id[k];
-            s.patch[i] = -1;
-            s.halo[i] = halo;
-            ++i;
+            s.patch[i + k] = -1;
+            s.halo[i + k] = halo;
         }
+        i += nt;
     }
 }
 

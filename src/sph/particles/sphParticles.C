@@ -6,6 +6,7 @@
 
 #include "sphParticles.H"
 #include "DynamicList.H"
+#include <type_traits>
 
 namespace
 {
@@ -32,19 +33,27 @@ void reorderField(Foam::List<Type>& f, const Foam::labelUList& newToOld)
 
 void Foam::sphParticles::setSize(const label n)
 {
-    r.setSize(n);
-    u.setSize(n);
-    uPrev.setSize(n);
-    rho.setSize(n);
-    rhoPrev.setSize(n);
-    m.setSize(n);
-    id.setSize(n);
-    patch.setSize(n, -1);
-    halo.setSize(n, 0);
-    p.setSize(n);
-    pOverRho2.setSize(n);
-    c.setSize(n);
-    cell.setSize(n);
+    forEachField
+    (
+        [&](const fieldInfo& f, auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            if (!f.is(sized))
+            {
+                return;
+            }
+            if constexpr (std::is_integral<Type>::value)
+            {
+                if (f.filled)
+                {
+                    a.setSize(n, Type(f.fill));
+                    return;
+                }
+            }
+            a.setSize(n);
+        },
+        *this
+    );
 }
 
 
@@ -64,22 +73,53 @@ Foam::labelList Foam::sphParticles::ownIndices() const
 
 void Foam::sphParticles::reorder(const labelUList& newToOld)
 {
-    reorderField(r, newToOld);
-    reorderField(u, newToOld);
-    reorderField(uPrev, newToOld);
-    reorderField(rho, newToOld);
-    reorderField(rhoPrev, newToOld);
-    reorderField(m, newToOld);
-    reorderField(id, newToOld);
-    reorderField(patch, newToOld);
-    reorderField(halo, newToOld);
-    reorderField(wallPoint, newToOld);
-    reorderField(r0, newToOld);
-    reorderField(wallPoint0, newToOld);
-    reorderField(uWall, newToOld);
-    // Derived arrays are recomputed before use; keep the sizes right
-    p.setSize(newToOld.size());
-    pOverRho2.setSize(newToOld.size());
-    c.setSize(newToOld.size());
-    cell.setSize(newToOld.size());
+    forEachField
+    (
+        [&](const fieldInfo& f, auto& a)
+        {
+            if (f.is(derived))
+            {
+                // Recomputed before use; keep the sizes right
+                a.setSize(newToOld.size());
+            }
+            else
+            {
+                reorderField(a, newToOld);
+            }
+        },
+        *this
+    );
+}
+
+
+Foam::label Foam::sphParticles::bytesPerParticle()
+{
+    sphParticles none;
+    label bytes = 0;
+    forEachField
+    (
+        [&](const fieldInfo& f, const auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            bytes += f.is(sized) ? label(sizeof(Type)) : 0;
+        },
+        none
+    );
+    return bytes;
+}
+
+
+double Foam::sphParticles::byteSize() const
+{
+    double bytes = 0;
+    forEachField
+    (
+        [&](const fieldInfo&, const auto& a)
+        {
+            typedef typename std::decay_t<decltype(a)>::value_type Type;
+            bytes += double(a.size())*sizeof(Type);
+        },
+        *this
+    );
+    return bytes;
 }

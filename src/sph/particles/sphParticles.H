@@ -70,11 +70,75 @@ public:
         labelList cell;
 
 
+    // The field table
+
+        //- What the parts that handle every array do with it
+        enum fieldRole : unsigned
+        {
+            //- setSize sizes it (else it is sized by whoever fills it,
+            //  and an empty one stays empty when reordered)
+            sized = 1u << 0,
+            //- Derived before use: sized, never reordered
+            derived = 1u << 1,
+            //- Travels with a particle that changes rank
+            travels = 1u << 2,
+            //- Written to the cloud under its name
+            written = 1u << 3,
+            //- Read back from the cloud at a restart
+            restarts = 1u << 4,
+            //- Shown by the VTK and HDF5 formats
+            shown = 1u << 5
+        };
+
+        //- One array of the table: its name in the cloud (or its own),
+        //  its roles, and whether new entries take a value when sized
+        //  (fill), else they are left undefined
+        struct fieldInfo
+        {
+            const char* name;
+            unsigned roles;
+            bool filled = false;
+            label fill = 0;
+
+            bool is(const fieldRole role) const { return roles & role; }
+        };
+
+        //- Visit every array of one or more particle sets, in the table's
+        //  order (which is the order they travel between ranks in):
+        //  visit(info, sets.array...)
+        template<class Visitor, class... Sets>
+        static void forEachField(Visitor&& visit, Sets&... sets)
+        {
+            constexpr unsigned state = sized | travels | written | restarts;
+            visit(fieldInfo{"position", state}, sets.r...);
+            visit(fieldInfo{"U", state | shown}, sets.u...);
+            visit(fieldInfo{"UPrev", state}, sets.uPrev...);
+            visit(fieldInfo{"rho", state | shown}, sets.rho...);
+            visit(fieldInfo{"rhoPrev", state}, sets.rhoPrev...);
+            visit(fieldInfo{"mass", state | shown}, sets.m...);
+            // (written and read as the cloud particles' own origId)
+            visit(fieldInfo{"origId", sized | travels}, sets.id...);
+            visit(fieldInfo{"patch", sized, true, -1}, sets.patch...);
+            visit(fieldInfo{"halo", sized, true, 0}, sets.halo...);
+            visit(fieldInfo{"wallPoint", 0}, sets.wallPoint...);
+            visit(fieldInfo{"r0", 0}, sets.r0...);
+            visit(fieldInfo{"wallPoint0", 0}, sets.wallPoint0...);
+            visit(fieldInfo{"uWall", 0}, sets.uWall...);
+            visit
+            (
+                fieldInfo{"p", sized | derived | written | shown}, sets.p...
+            );
+            visit(fieldInfo{"pOverRho2", sized | derived}, sets.pOverRho2...);
+            visit(fieldInfo{"c", sized | derived}, sets.c...);
+            visit(fieldInfo{"cell", sized | derived}, sets.cell...);
+        }
+
     // Member Functions
 
         label size() const { return r.size(); }
 
-        //- Resize every array (new entries are undefined)
+        //- Resize every array the table sizes (new entries are undefined
+        //  unless the table gives their value)
         void setSize(const label n);
 
         //- Reorder: new particle i is old particle newToOld[i].
@@ -85,13 +149,11 @@ public:
         //- Indices of this rank's particles (not halos), in order
         labelList ownIndices() const;
 
-        //- Bytes held per particle by the arrays above
-        static constexpr label bytesPerParticle()
-        {
-            return
-                3*sizeof(vector) + 7*sizeof(scalar) + 3*sizeof(label)
-              + sizeof(char);
-        }
+        //- Bytes per particle of the arrays the table sizes
+        static label bytesPerParticle();
+
+        //- Bytes held by every array
+        double byteSize() const;
 };
 
 } // End namespace Foam

@@ -59,8 +59,7 @@ void Foam::sphSolver::reportPerformance() const
     // their workspace, cell lists, mask
     const double bytes = returnReduce
     (
-        double(s.fluid.size() + s.boundary.size())
-       *sphParticles::bytesPerParticle()
+        s.fluid.byteSize() + s.boundary.byteSize()
       + rates_.byteSize()
       + s.fluidCells.byteSize() + s.boundaryCells.byteSize()
       + seeding_->mask.size(),
