@@ -85,24 +85,6 @@ sphParticles readParticles(Istream& is)
 }
 
 
-//- Bytes of one particle's state on the wire
-double particleBytes()
-{
-    sphParticles none;
-    double bytes = 0;
-    sphParticles::forEachField
-    (
-        [&](const sphParticles::fieldInfo& f, const auto& a)
-        {
-            typedef typename std::decay_t<decltype(a)>::value_type Type;
-            bytes += f.is(sphParticles::travels) ? sizeof(Type) : 0;
-        },
-        none
-    );
-    return bytes;
-}
-
-
 //- The particles of from listed per rank, into the buffers (sent by
 //  finishedSends); returns the bytes
 double send
@@ -119,7 +101,9 @@ double send
         {
             UOPstream os(proci, buffers);
             writeParticles(os, from, sendIdx[proci]);
-            bytes += particleBytes()*sendIdx[proci].size();
+            bytes +=
+                sphParticles::bytesPerParticle(sphParticles::travels)
+               *double(sendIdx[proci].size());
         }
     }
     return bytes;

@@ -92,7 +92,7 @@ void Foam::sphParticles::reorder(const labelUList& newToOld)
 }
 
 
-Foam::label Foam::sphParticles::bytesPerParticle()
+Foam::label Foam::sphParticles::bytesPerParticle(const fieldRole role)
 {
     sphParticles none;
     label bytes = 0;
@@ -101,7 +101,7 @@ Foam::label Foam::sphParticles::bytesPerParticle()
         [&](const fieldInfo& f, const auto& a)
         {
             typedef typename std::decay_t<decltype(a)>::value_type Type;
-            bytes += f.is(sized) ? label(sizeof(Type)) : 0;
+            bytes += f.is(role) ? label(sizeof(Type)) : 0;
         },
         none
     );

@@ -149,8 +149,9 @@ public:
         //- Indices of this rank's particles (not halos), in order
         labelList ownIndices() const;
 
-        //- Bytes per particle of the arrays the table sizes
-        static label bytesPerParticle();
+        //- Bytes per particle of the arrays of the given role (by
+        //  default those the table sizes; travels: a particle on the wire)
+        static label bytesPerParticle(const fieldRole role = sized);
 
         //- Bytes held by every array
         double byteSize() const;
