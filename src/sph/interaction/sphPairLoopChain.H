@@ -5,8 +5,10 @@
 -------------------------------------------------------------------------------
 Description
     The definition of sphInteraction::fluidRatesFor (sphPairLoop.H): the
-    chain that settles one model per link, ending in the pair loop
-    fluidRates. Included only by the instantiating files of pairLoop/.
+    chain that settles one term per link, each link asking its model for
+    the term's policy and handing it on with those before it, ending in the
+    pair loop fluidRates with the whole option set (pairTerms). Included
+    only by the instantiating files of pairLoop/.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,124 +24,127 @@ namespace Foam
 namespace sphInteraction
 {
 
-template
-<
-    class Kernel, class Pressure, class Viscosity, class Diffusion,
-    bool Xsph, bool Corrected, label Dims
->
-void withShifting
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    const Diffusion& diff, sphRates& rates
-)
+template<label Dims, class... Terms>
+void withShifting(const sphSystem& s, sphRates& rates, const Terms&... terms)
 {
-    if (s.models.shifting.active())
-        fluidRates
-        <
-            Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, Dims, true
-        >(s, K, visc, diff, rates);
+    const shiftingModel& model = s.models.shifting;
+    if (model.active())
+    {
+        typedef pairTerms<Terms..., sphPair::particleShifting> set;
+        fluidRates<set, Dims>
+        (
+            s, set{terms..., model.pairTerm(s.h, s.nDims)}, rates
+        );
+    }
     else
-        fluidRates
-        <
-            Kernel, Pressure, Viscosity, Diffusion, Xsph, Corrected, Dims, false
-        >(s, K, visc, diff, rates);
+    {
+        typedef pairTerms<Terms..., sphPair::noShifting> set;
+        fluidRates<set, Dims>(s, set{terms..., sphPair::noShifting()}, rates);
+    }
 }
 
 
-template
-<
-    class Kernel, label Dims, class Pressure, class Viscosity, class Diffusion
->
-void withSwitches
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    const Diffusion& diff, sphRates& rates
-)
+template<label Dims, class... Terms>
+void withXsph(const sphSystem& s, sphRates& rates, const Terms&... terms)
 {
-    const bool xsph = s.models.xsphEpsilon > 0;
-    const bool kgc = s.models.kernelCorrection.active();
-    if (xsph && kgc)
-        withShifting<Kernel, Pressure, Viscosity, Diffusion, true, true, Dims>
-            (s, K, visc, diff, rates);
-    else if (xsph)
-        withShifting<Kernel, Pressure, Viscosity, Diffusion, true, false, Dims>
-            (s, K, visc, diff, rates);
-    else if (kgc)
-        withShifting<Kernel, Pressure, Viscosity, Diffusion, false, true, Dims>
-            (s, K, visc, diff, rates);
+    const xsphModel& model = s.models.xsph;
+    if (model.active())
+    {
+        withShifting<Dims>(s, rates, terms..., model.pairTerm());
+    }
     else
-        withShifting<Kernel, Pressure, Viscosity, Diffusion, false, false, Dims>
-            (s, K, visc, diff, rates);
+    {
+        withShifting<Dims>(s, rates, terms..., sphPair::noXsph());
+    }
 }
 
 
-template<class Kernel, label Dims, class Pressure, class Viscosity>
-void withDiffusion
-(
-    const sphSystem& s, const Kernel& K, const Viscosity& visc,
-    sphRates& rates
-)
+template<label Dims, class... Terms>
+void withGradient(const sphSystem& s, sphRates& rates, const Terms&... terms)
+{
+    const kernelCorrectionModel& model = s.models.kernelCorrection;
+    if (model.active())
+    {
+        withXsph<Dims>(s, rates, terms..., model.pairTerm(s.Linv.cdata()));
+    }
+    else
+    {
+        withXsph<Dims>(s, rates, terms..., sphPair::plainGradient());
+    }
+}
+
+
+template<label Dims, class... Terms>
+void withDiffusion(const sphSystem& s, sphRates& rates, const Terms&... terms)
 {
     const densityDiffusionModel& model = s.models.diffusion;
-    const scalar coef = 2*model.delta*s.h*s.eos.c0();
-    const scalar eta2 = 0.01*s.h*s.h;
+    const scalar c0 = s.eos.c0();
+    const scalar* invBp = s.invBp.cdata();
     switch (model.type)
     {
         case densityDiffusionModel::model::molteni:
         {
-            const sphPair::molteniDiffusion diff{coef, eta2};
-            withSwitches<Kernel, Dims, Pressure>(s, K, visc, diff, rates);
+            withGradient<Dims>
+            (
+                s, rates, terms...,
+                model.pairTerm<sphPair::molteniDiffusion>(s.h, c0, invBp)
+            );
             break;
         }
         case densityDiffusionModel::model::fourtakas:
         {
-            sphPair::fourtakasDiffusion diff;
-            diff.coef = coef;
-            diff.eta2 = eta2;
-            const vector rho0g = s.eos.rho0()*s.g;
-            diff.rho0gx = rho0g.x();
-            diff.rho0gy = rho0g.y();
-            diff.rho0gz = rho0g.z();
-            diff.setSeries(s.params.gamma);
-            withSwitches<Kernel, Dims, Pressure>(s, K, visc, diff, rates);
+            withGradient<Dims>
+            (
+                s, rates, terms...,
+                model.fourtakasTerm
+                (
+                    s.h, c0, invBp, s.eos.rho0()*s.g, s.params.gamma
+                )
+            );
             break;
         }
         case densityDiffusionModel::model::none:
         {
-            withSwitches<Kernel, Dims, Pressure>
-            (
-                s, K, visc, sphPair::noDiffusion(), rates
-            );
+            withGradient<Dims>(s, rates, terms..., sphPair::noDiffusion());
             break;
         }
     }
 }
 
 
-template<class Kernel, label Dims, class Pressure>
-void withViscosity(const sphSystem& s, const Kernel& K, sphRates& rates)
+template<label Dims, class... Terms>
+void withViscosity(const sphSystem& s, sphRates& rates, const Terms&... terms)
 {
     const viscosityModel& model = s.models.viscosity;
-    const scalar eta2 = 0.01*s.h*s.h;
     if (model.type == viscosityModel::model::laminar && model.sps)
     {
         sphSpsStress::update(s, rates.spsStress);
-        rates.fluidArrays.setStress(rates.spsStress);
-        const sphPair::laminarSpsViscosity visc
-        {
-            {4*model.nu, s.h, eta2}
-        };
-        withDiffusion<Kernel, Dims, Pressure>(s, K, visc, rates);
+        sphPairArrays& PF = rates.fluidArrays;
+        PF.setStress(rates.spsStress);
+        const sphPair::spsStress<pairScalar> stress
+        {{
+            PF.tau[0].cdata(), PF.tau[1].cdata(), PF.tau[2].cdata(),
+            PF.tau[3].cdata(), PF.tau[4].cdata(), PF.tau[5].cdata()
+        }};
+        withDiffusion<Dims>
+        (
+            s, rates, terms..., model.laminarTerm(s.h), stress
+        );
     }
     else if (model.type == viscosityModel::model::laminar)
     {
-        const sphPair::laminarViscosity visc{4*model.nu, s.h, eta2};
-        withDiffusion<Kernel, Dims, Pressure>(s, K, visc, rates);
+        withDiffusion<Dims>
+        (
+            s, rates, terms..., model.laminarTerm(s.h), sphPair::noStress()
+        );
     }
     else
     {
-        const sphPair::artificialViscosity visc{model.alpha, s.h, eta2};
-        withDiffusion<Kernel, Dims, Pressure>(s, K, visc, rates);
+        withDiffusion<Dims>
+        (
+            s, rates, terms..., model.artificialTerm(s.h),
+            sphPair::noStress()
+        );
     }
 }
 
@@ -149,11 +154,11 @@ void fluidRatesFor(const sphSystem& s, const Kernel& K, sphRates& rates)
 {
     if (s.models.momentum.type == momentumForm::form::symmetric)
     {
-        withViscosity<Kernel, Dims, sphPair::symmetricPressure>(s, K, rates);
+        withViscosity<Dims>(s, rates, K, sphPair::symmetricPressure());
     }
     else
     {
-        withViscosity<Kernel, Dims, sphPair::asymmetricPressure>(s, K, rates);
+        withViscosity<Dims>(s, rates, K, sphPair::asymmetricPressure());
     }
 }
 

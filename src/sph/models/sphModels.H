@@ -26,6 +26,7 @@ Description
 #include "viscosityModel.H"
 #include "densityDiffusionModel.H"
 #include "kernelCorrectionModel.H"
+#include "xsphModel.H"
 #include "shiftingModel.H"
 #include "sphBoundary.H"
 #include "densityFilterModel.H"
@@ -42,8 +43,8 @@ public:
     viscosityModel viscosity;
     densityDiffusionModel diffusion;
 
-    //- XSPH coefficient (0: off; docs/method.md, section 8)
-    scalar xsphEpsilon;
+    //- XSPH (docs/method.md, section 8)
+    xsphModel xsph;
 
     //- Particle shifting (docs/method.md, section 8a)
     shiftingModel shifting;
@@ -62,7 +63,7 @@ public:
         momentum(settings),
         viscosity(settings, transport),
         diffusion(settings),
-        xsphEpsilon(settings.getScalar("xsphEpsilon", 0.5, 0, 1)),
+        xsph(settings),
         shifting(settings),
         kernelCorrection(settings),
         boundary(sphBoundary::New(settings)),
