@@ -115,12 +115,9 @@ Foam::string Foam::sphSolver::writeFormats
     const sphSystem& s = system_();
     if (!Pstream::parRun())
     {
-        return
-            formats.writeVtk(fluid, s.boundary)
-          + formats.writeHdf5(fluid, s.boundary);
+        return formats.write(fluid, s.boundary);
     }
 
     // Each rank its own particles (the halos are others')
-    const sphParticles boundary(sphDecomposition::owned(s.boundary));
-    return formats.writeVtk(fluid, boundary) + formats.writeHdf5(fluid, boundary);
+    return formats.write(fluid, sphDecomposition::owned(s.boundary));
 }
