@@ -14,6 +14,9 @@ Description
 #define sphTestSystems_H
 
 #include "sphSystem.H"
+#include "sphStep.H"
+#include "sphTimeSchemes.H"
+#include "sphDensityFilters.H"
 #include "IStringStream.H"
 #include "IFstream.H"
 #include "OSspecific.H"

@@ -52,8 +52,9 @@ void blockRates(const word& momentum, const label nThreads, sphRates& rates)
         params, 2, Zero, 20, sphTest::latticeBox(2, 20, 0.01),
         sphTest::lattice(2, 20, 0.01, 1000, 0.3, 0.5), sphParticles()
     );
+    sphStep::start(s);
     omp_set_num_threads(nThreads);
-    s.computeRates(rates);
+    sphStep::computeRates(s, rates);
     omp_set_num_threads(2);
     // Masses are equal: total momentum rate is m sum dudt
 }
@@ -105,15 +106,16 @@ TEST_CASE("a lone particle falls as 0.5 g t^2 with Verlet and Euler steps", "[ti
         boundBox(point(-1, -10, 0), point(1, 1, 0)),
         sphTest::lattice(2, 1, 0.01, 1000), sphParticles()
     );
+    sphStep::start(s);
     const point r0 = s.fluid.r[0];
     const scalar dt = 1e-3;
     sphRates rates;
     label step = 0;
     for (; step < 100; ++step)
     {
-        s.prepare();
-        s.computeRates(rates);
-        REQUIRE(s.advance(rates, dt, step % params.models.timeScheme.verletSteps == 0) == -1);
+        sphStep::prepare(s);
+        sphStep::computeRates(s, rates);
+        REQUIRE(sphTimeSchemes::verletStep(s, rates, dt, step % params.models.timeScheme.verletSteps == 0) == -1);
     }
     const scalar t = step*dt;
     CHECK(s.fluid.r[0].y() - r0.y() == Approx(0.5*g.y()*t*t).epsilon(1e-12));
@@ -171,7 +173,7 @@ TEST_CASE("advance reports the first particle that is not finite or out of the d
     const sphParameters params(dict);
     auto block = [&]()
     {
-        return autoPtr<sphSystem>
+        autoPtr<sphSystem> s
         (
             new sphSystem
             (
@@ -180,18 +182,20 @@ TEST_CASE("advance reports the first particle that is not finite or out of the d
                 sphTest::lattice(2, 6, 0.01, 1000), sphParticles()
             )
         );
+        sphStep::start(s());
+        return s;
     };
     sphRates rates;
-    block()->computeRates(rates);
+    sphStep::computeRates(block()(), rates);
 
     sphRates nan(rates);
     nan.dudt[7].x() = std::numeric_limits<scalar>::quiet_NaN();
     nan.dudt[9].y() = std::numeric_limits<scalar>::infinity();
-    CHECK(block()->advance(nan, 1e-4, true) == 7);
+    CHECK(sphTimeSchemes::verletStep(block()(), nan, 1e-4, true) == 7);
 
     sphRates dense(rates);
     dense.drhodtFluid[4] = 1e9;
-    CHECK(block()->advance(dense, 1e-4, true) == 4);
+    CHECK(sphTimeSchemes::verletStep(block()(), dense, 1e-4, true) == 4);
 
-    CHECK(block()->advance(rates, 1e-4, true) == -1);
+    CHECK(sphTimeSchemes::verletStep(block()(), rates, 1e-4, true) == -1);
 }

@@ -63,6 +63,7 @@ struct latticeCase
                 sphParticles()
             )
         );
+        sphStep::start(system());
     }
 
     //- Particles whose kernel support lies inside the lattice

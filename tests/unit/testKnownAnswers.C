@@ -53,7 +53,8 @@ struct fluidSystem
                 std::move(fluid), sphParticles()
             )
         );
-        system->prepare();
+        sphStep::start(system());
+        sphStep::prepare(system());
     }
 
     sphSystem& operator()() { return system(); }
@@ -115,7 +116,7 @@ TEST_CASE("molteni and fourtakas density diffusion take their formulas' values a
             )
         );
         sphRates rates;
-        (*s)().computeRates(rates);
+        sphStep::computeRates((*s)(), rates);
         rate[k] = rates.drhodtFluid;
         kept = std::move(s);
     }
@@ -178,7 +179,7 @@ TEST_CASE("laminar viscosity: Morris' term at every particle, and a shear flow's
         P.rhoPrev = rho0;
         fluidSystem s("viscosity laminar; xsphEpsilon 0;", std::move(P), n);
         sphRates rates;
-        s().computeRates(rates);
+        sphStep::computeRates(s(), rates);
 
         const sphParticles& F = s().fluid;
         const sphKernel& K = s().kernel();
@@ -225,9 +226,9 @@ TEST_CASE("laminar viscosity: Morris' term at every particle, and a shear flow's
             F.u[i] = vector(quadratic ? A*y*y : S*y, 0, 0);
             F.uPrev[i] = F.u[i];
         }
-        s().prepare();
+        sphStep::prepare(s());
         sphRates rates;
-        s().computeRates(rates);
+        sphStep::computeRates(s(), rates);
         const scalar supp = s().kernel->support();
         const scalar exact = quadratic ? 2*nu*A : 0;
         const scalar scale = 2*nu*A;

@@ -82,7 +82,7 @@ autoPtr<sphSystem> makeSystem
 )
 {
     const boundBox box = block.box;
-    return autoPtr<sphSystem>
+    autoPtr<sphSystem> s
     (
         new sphSystem
         (
@@ -90,6 +90,8 @@ autoPtr<sphSystem> makeSystem
             std::move(block.boundary)
         )
     );
+    sphStep::start(s());
+    return s;
 }
 
 }
@@ -117,9 +119,9 @@ TEST_CASE("fourtakas diffusion vanishes in water at rest, molteni does not", "[d
             F.rho[i] = s->eos.rho(rho0*mag(g)*(H - F.r[i].y()));
             F.rhoPrev[i] = F.rho[i];
         }
-        s->prepare();
+        sphStep::prepare(s());
         sphRates rates;
-        s->computeRates(rates);
+        sphStep::computeRates(s(), rates);
         scalarField& d =
             model == "fourtakas" ? drhoF : (model == "molteni" ? drhoM : drhoN);
         d = rates.drhodtFluid;
@@ -155,7 +157,7 @@ TEST_CASE("the MLS filter keeps constant and linear densities, next to a wall to
             block.boundary.rho[i] = field(block.boundary.r[i]);
         }
         autoPtr<sphSystem> s = makeSystem(params, std::move(block));
-        s->prepare();
+        sphStep::prepare(s());
         sphDensityFilters::mls(s());
 
         scalar worst = 0;
@@ -174,7 +176,7 @@ TEST_CASE("the MLS filter keeps constant and linear densities, next to a wall to
             forAll(again.boundary.r, i)
                 again.boundary.rho[i] = field(again.boundary.r[i]);
             autoPtr<sphSystem> t = makeSystem(params, std::move(again));
-            t->prepare();
+            sphStep::prepare(t());
             sphDensityFilters::shepard(t());
             scalar shepardWorst = 0;
             forAll(t->fluid.r, i)
@@ -197,7 +199,7 @@ TEST_CASE("the corrected kernel gradient is exact for linear fields, next to a w
     );
     const sphParameters params(dict);
     autoPtr<sphSystem> s = makeSystem(params, wallBlock(16, 0.4));
-    s->prepare();
+    sphStep::prepare(s());
     REQUIRE(s->Linv.size() == s->fluid.size());
 
     const vector grad(2, -5, 0);
@@ -257,13 +259,13 @@ TEST_CASE("the corrected gradient leaves the density diffusion weights as they a
         );
         const sphParameters params(dict);
         autoPtr<sphSystem> s = makeSystem(params, wallBlock(12, 0.4));
-        s->prepare();
+        sphStep::prepare(s());
         forAll(s->Linv, i)
         {
             worstL = max(worstL, mag(s->Linv[i] - tensor::I));
         }
         sphRates rates;
-        s->computeRates(rates);
+        sphStep::computeRates(s(), rates);
         diagonal[k++] = rates.diffusionDiagonal;
     }
     REQUIRE(diagonal[0].size() == diagonal[1].size());
@@ -295,7 +297,7 @@ autoPtr<sphSystem> wallWithPressure
         block.fluid.rho[i] = eos.rho(pressure(block.fluid.r[i]));
     }
     autoPtr<sphSystem> s = makeSystem(params, std::move(block));
-    s->prepare();
+    sphStep::prepare(s());
     return s;
 }
 
@@ -370,7 +372,7 @@ TEST_CASE("the boundary entry selects its member, which alone integrates its den
     autoPtr<sphSystem> m = wallWithPressure(mdbcParams, 0.4, pLinear);
     CHECK(m->models.boundary->type() == "mdbc");
     sphRates rates;
-    m->computeRates(rates);
+    sphStep::computeRates(m(), rates);
     CHECK(rates.drhodtBoundary.size() == m->boundary.size());
     CHECK(max(mag(rates.drhodtBoundary)) == 0);
     const scalarField rhoM(m->boundary.rho);
@@ -461,7 +463,7 @@ TEST_CASE("mDBC wall particles mirror the fluid's normal velocity", "[boundary]"
             block.fluid.u[i] = u;
         }
         autoPtr<sphSystem> s = makeSystem(p, std::move(block));
-        s->prepare();
+        sphStep::prepare(s());
         const sphParticles& B = s->boundary;
         const scalar margin = s->kernel->support();
         // Wall normal +y: the normal velocity -0.2 mirrored, tangentially
@@ -504,7 +506,7 @@ TEST_CASE("the SPS stress of a uniform flow is zero and of a shear flow the Smag
                 : vector(shear*block.fluid.r[i].y(), 0, 0);
         }
         autoPtr<sphSystem> s = makeSystem(params, std::move(block));
-        s->prepare();
+        sphStep::prepare(s());
         symmTensorField tau;
         sphSpsStress::update(s(), tau);
         REQUIRE(tau.size() == s->fluid.size());
@@ -598,14 +600,15 @@ TEST_CASE("density diffusion under the Verlet scheme smooths a checkerboard dens
             params, 2, Zero, 20, sphTest::latticeBox(2, n, dx), std::move(p),
             sphParticles()
         );
+        sphStep::start(s);
         const scalar a0 = amplitude(s);
         const scalar dt = 0.2*s.h/20;
         sphRates rates;
         for (label k = 1; k < 300; ++k)
         {
-            s.prepare();
-            s.computeRates(rates);
-            REQUIRE(s.step(rates, dt, k) == -1);
+            sphStep::prepare(s);
+            sphStep::computeRates(s, rates);
+            REQUIRE(sphStep::step(s, rates, dt, k) == -1);
         }
         const scalar a1 = amplitude(s);
         INFO(model << ": checkerboard amplitude " << a0 << " -> " << a1);
@@ -643,13 +646,14 @@ TEST_CASE("the symplectic scheme converges at second order", "[time]")
             params, 2, Zero, 20, sphTest::latticeBox(2, n, dx), std::move(p),
             sphParticles()
         );
+        sphStep::start(s);
         const scalar dt = T/nSteps;
         sphRates rates;
         for (label k = 0; k < nSteps; ++k)
         {
-            s.prepare();
-            s.computeRates(rates);
-            REQUIRE(s.step(rates, dt, k) == -1);
+            sphStep::prepare(s);
+            sphStep::computeRates(s, rates);
+            REQUIRE(sphStep::step(s, rates, dt, k) == -1);
         }
         pointField r(s.fluid.size());
         forAll(r, i) r[s.fluid.id[i]] = s.fluid.r[i];
@@ -745,8 +749,8 @@ TEST_CASE("every option set gives the same rates with 1 and 2 threads", "[thread
             autoPtr<sphSystem> s = makeSystem(params, std::move(block), g);
             REQUIRE(s->emptyDir == (xz ? 1 : 2));
             omp_set_num_threads(nThreads);
-            s->prepare();
-            s->computeRates(rates[nThreads - 1]);
+            sphStep::prepare(s());
+            sphStep::computeRates(s(), rates[nThreads - 1]);
             omp_set_num_threads(2);
         }
         const sphRates& a = rates[0];

@@ -73,6 +73,7 @@ struct smallSystem
                 makeSet(fluid), makeSet(boundary)
             )
         );
+        sphStep::start(system());
     }
 
     sphSystem& operator()() { return system(); }
@@ -109,11 +110,12 @@ TEST_CASE("Shepard filter keeps a constant density", "[shepard]")
         params, 2, Zero, 20, sphTest::latticeBox(2, 12, 0.01),
         sphTest::lattice(2, 12, 0.01, 1003.7, 0.3), sphParticles()
     );
+    sphStep::start(s);
     // A jittered lattice, every density the same
     s.fluid.rho = 1003.7;
     s.fluid.rhoPrev = 1003.7;
-    s.prepare();
-    s.shepardFilter();
+    sphStep::prepare(s);
+    sphDensityFilters::shepard(s);
     forAll(s.fluid.rho, i)
     {
         INFO("particle " << i);
@@ -138,7 +140,8 @@ TEST_CASE("Shepard filter smooths a perturbed density toward the kernel average"
         params, 2, Zero, 20, sphTest::latticeBox(2, n, 0.01),
         std::move(lattice), sphParticles()
     );
-    s.prepare();
+    sphStep::start(s);
+    sphStep::prepare(s);
 
     // By hand: rho_i = sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij, over every
     // particle including i itself
@@ -156,7 +159,7 @@ TEST_CASE("Shepard filter smooths a perturbed density toward the kernel average"
         expected[i] = num/den;
     }
     const scalarField before(F.rho);
-    s.shepardFilter();
+    sphDensityFilters::shepard(s);
 
     const label b = byId(F, bump);
     forAll(F.rho, i)
@@ -198,8 +201,9 @@ TEST_CASE("XSPH leaves a uniform velocity unchanged", "[xsph]")
         params, 2, Zero, 20, sphTest::latticeBox(2, 10, 0.01),
         std::move(lattice), sphParticles()
     );
+    sphStep::start(s);
     sphRates rates;
-    s.computeRates(rates);
+    sphStep::computeRates(s, rates);
     forAll(rates.drdt, i)
     {
         INFO("particle " << i);
@@ -223,7 +227,7 @@ TEST_CASE("XSPH of two particles matches the formula", "[xsph]")
             {{point(0, 0, 0), v1, rho1, m}, {point(0.006, 0.002, 0), v2, rho2, m}}
         );
         sphRates rates;
-        s().computeRates(rates);
+        sphStep::computeRates(s(), rates);
         const sphParticles& F = s().fluid;
         const label i1 = byId(F, 0), i2 = byId(F, 1);
         const scalar W = s().kernel->W(mag(F.r[i1] - F.r[i2]));
@@ -272,7 +276,7 @@ TEST_CASE("artificial viscosity: zero for separating pairs, Monaghan's value for
             {}, Zero, c0
         );
         sphRates ra;
-        apart().computeRates(ra);
+        sphStep::computeRates(apart(), ra);
         INFO(momentum);
         forAll(ra.dudt, i)
         {
@@ -287,7 +291,7 @@ TEST_CASE("artificial viscosity: zero for separating pairs, Monaghan's value for
             {}, Zero, c0
         );
         sphRates rc;
-        closer().computeRates(rc);
+        sphStep::computeRates(closer(), rc);
         const scalar h = closer().h;
         const vector v12 = 2*closing;
         const vector r12 = r1 - r2;
@@ -320,7 +324,7 @@ TEST_CASE("artificial viscosity: zero for separating pairs, Monaghan's value for
             {{r1, closing, rho0, m}, {r2, -closing, rho0, m}}, {}, Zero, c0
         );
         sphRates ri;
-        inviscid().computeRates(ri);
+        sphStep::computeRates(inviscid(), ri);
         CHECK(ri.dudt[0] == vector::zero);
     }
 }
@@ -351,7 +355,7 @@ TEST_CASE("wallViscosityFactor scales the viscosity between fluid and wall parti
             fluid, wall, Zero, c0
         );
         sphRates rates;
-        s().computeRates(rates);
+        sphStep::computeRates(s(), rates);
         a[k] = rates.dudt[byId(s().fluid, 0)];
         aFluidPair[k] = rates.dudt[byId(s().fluid, 1)];
     }
@@ -398,7 +402,7 @@ TEST_CASE("boundary density rate next to a moving fluid particle", "[boundary]")
     const vector vf(0.3, -0.5, 0);
     smallSystem s("xsphEpsilon 0;", {{rf, vf, rho0, m}}, wall);
     sphRates rates;
-    s().computeRates(rates);
+    sphStep::computeRates(s(), rates);
 
     const sphParticles& B = s().boundary;
     const scalar support = s().kernel->support();
@@ -436,7 +440,7 @@ TEST_CASE("boundary density rate next to a moving fluid particle", "[boundary]")
     // A wall at rest next to fluid at rest: no density change
     smallSystem still("xsphEpsilon 0;", {{rf, Zero, rho0, m}}, wall);
     sphRates r0;
-    still().computeRates(r0);
+    sphStep::computeRates(still(), r0);
     CHECK(max(mag(r0.drhodtBoundary)) == 0);
 }
 
@@ -472,7 +476,7 @@ TEST_CASE("shifting: -A h |u| grad C inside, none at the free surface, none next
             fluid, wall
         );
         sphRates rates;
-        s().computeRates(rates);
+        sphStep::computeRates(s(), rates);
         const sphParticles& F = s().fluid;
         const sphParticles& B = s().boundary;
         const sphKernel& K = s().kernel();
@@ -587,7 +591,7 @@ TEST_CASE("CFL time step against a hand computation", "[cfl]")
             {}, c.first, c0
         );
         sphRates rates;
-        s().computeRates(rates);
+        sphStep::computeRates(s(), rates);
         scalar dtF, dtV;
         const scalar dt =
             expected(s().h, s().kernel(), c.first, c.second, dtF, dtV);

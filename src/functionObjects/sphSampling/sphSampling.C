@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphSampling.H"
+#include "sphDecomposition.H"
 #include "functionObjectTools.H"
 #include "sphSystemObject.H"
 #include "sphKernelTypes.H"

@@ -168,7 +168,7 @@ Foam::sphSolver::sphSolver
     if (!restarting)
     {
         sphSystem& s = system_();
-        s.prepare();
+        sphStep::prepare(s);
         sphStateIO::writeBoundaryVTK
         (
             mesh_, "sphBoundary", sphDecomposition::owned(s.boundary)
@@ -252,6 +252,7 @@ void Foam::sphSolver::makeSystem
             &anchor
         )
     );
+    sphStep::start(system_());
 
     registration_.reset(new sphSystemObject(mesh_, system_()));
 
@@ -439,16 +440,16 @@ void Foam::sphSolver::run(const label maxSteps)
     {
         if (params_.models.filter.due(step_))
         {
-            s.filterDensity();
+            sphStep::filterDensity(s);
         }
         if (wallMotion_ && wallMotion_->absorbs())
         {
             // The absorbing walls' speed over this step, from the water
             // in front of them now
             wallMotion_->absorb(s.fluid, s.g, params_.dx, s.wallTime);
-            s.placeWalls(s.wallTime);
+            sphStep::placeWalls(s, s.wallTime);
         }
-        s.computeRates(rates_);
+        sphStep::computeRates(s, rates_);
 
         scalar target = 0;
         const scalar dt = chooseDeltaT(target);
@@ -468,8 +469,8 @@ void Foam::sphSolver::run(const label maxSteps)
             runTime_.setTime(target, runTime_.timeIndex());
         }
 
-        const label bad = s.step(rates_, dt, step_);
-        s.placeWalls(runTime_.value());
+        const label bad = sphStep::step(s, rates_, dt, step_);
+        sphStep::placeWalls(s, runTime_.value());
         ++step_;
         ++stepsThisRun_;
         checkStep(bad);
@@ -478,7 +479,7 @@ void Foam::sphSolver::run(const label maxSteps)
 
         // Sorted and with its pressures: the state function objects and
         // writes see, and the next step starts from
-        s.prepare();
+        sphStep::prepare(s);
 
         if (runTime_.writeTime())
         {

@@ -31,6 +31,8 @@ SourceFiles
 #include "meshSearch.H"
 #include "sphParameters.H"
 #include "sphSystem.H"
+#include "sphStep.H"
+#include "sphDecomposition.H"
 #include "sphWallMotion.H"
 #include "sphSeeding.H"
 #include "clockTime.H"

@@ -91,7 +91,7 @@ void Foam::sphSolver::reload()
     sphSystem& s = system_();
     sphStateIO::readCloud(mesh_, cloudName_, s.fluid);
     sphStateIO::readBoundary(mesh_, s.boundary);
-    s.prepare();
+    sphStep::prepare(s);
 }
 
 

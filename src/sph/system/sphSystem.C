@@ -5,13 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphSystem.H"
-#include "sphWallMotion.H"
 #include "sphSystemObject.H"
-#include "sphInteraction.H"
-#include "sphDensityFilters.H"
-#include "sphKernelGradientCorrection.H"
-#include "sphTimeSchemes.H"
-#include "clockTime.H"
 
 namespace Foam
 {
@@ -93,138 +87,12 @@ Foam::sphSystem::sphSystem
         Info<< "Kernel gradient divided by its sum over the seeding lattice, "
             << sum << nl;
     }
-    if (wallMotion)
-    {
-        // Every rank holds every boundary particle, owned where it is (the
-        // seeded or restarted densities are every rank's already)
-        wallMotion->setReference(boundary);
-        wallSpeed = wallMotion->place(boundary, startTime);
-        if (decomposition)
-        {
-            decomposition->setBoundaryOwners(boundary);
-        }
-    }
-    else if (decomposition)
-    {
-        decomposition->selectBoundary(boundary);
-    }
-    boundaryCells.build(boundary);
-    if (decomposition && !wallMotion)
-    {
-        decomposition->setBoundaryExchange(boundary);
-    }
-    prepare();
 }
 
 
 void Foam::sphSystem::sortFluid()
 {
     fluidCells.build(fluid);
-}
-
-
-void Foam::sphSystem::placeWalls(const scalar t)
-{
-    wallTime = t;
-    if (!wallMotion)
-    {
-        return;
-    }
-    if (decomposition)
-    {
-        // The densities the owners advanced, before the walls' move
-        // changes the owners
-        decomposition->shareBoundary(boundary);
-    }
-    wallSpeed = wallMotion->place(boundary, t);
-    if (decomposition)
-    {
-        decomposition->setBoundaryOwners(boundary);
-    }
-}
-
-
-void Foam::sphSystem::exchangeFluid()
-{
-    if (decomposition)
-    {
-        decomposition->exchangeFluid(fluid);
-    }
-}
-
-
-namespace
-{
-
-void derivePressure
-(
-    Foam::sphParticles& s,
-    const Foam::taitEquationOfState& eos
-)
-{
-    const Foam::label n = s.size();
-    #pragma omp parallel for schedule(static)
-    for (Foam::label i = 0; i < n; ++i)
-    {
-        const Foam::scalar rho = s.rho[i];
-        s.p[i] = eos.p(rho);
-        s.pOverRho2[i] = s.p[i]/(rho*rho);
-        s.c[i] = eos.c(rho);
-    }
-}
-
-}
-
-
-void Foam::sphSystem::updatePressure()
-{
-    derivePressure(fluid, eos);
-    if (models.diffusion.type != densityDiffusionModel::model::none)
-    {
-        const label n = fluid.size();
-        invBp.setSize(n);
-        const scalar B = eos.B();
-        #pragma omp parallel for schedule(static)
-        for (label i = 0; i < n; ++i)
-        {
-            invBp[i] = 1/(B + fluid.p[i]);
-        }
-    }
-    models.boundary->update(*this);
-    if (decomposition && wallMotion)
-    {
-        decomposition->shareBoundary(boundary);
-    }
-    else if (decomposition)
-    {
-        decomposition->refreshBoundary(boundary);
-    }
-    derivePressure(boundary, eos);
-}
-
-
-void Foam::sphSystem::prepare()
-{
-    exchangeFluid();
-    sortFluid();
-    if (wallMotion)
-    {
-        const clockTime clock;
-        boundaryCells.update(boundary);
-        wallMotion->addSeconds(clock.elapsedTime());
-    }
-    updatePressure();
-    if (models.kernelCorrection.active())
-    {
-        sphKernelGradientCorrection::update(*this, Linv);
-    }
-}
-
-
-void Foam::sphSystem::computeRates(sphRates& rates) const
-{
-    rates.setSize(fluid.size(), boundary.size());
-    sphInteraction::computeRates(*this, rates);
 }
 
 
@@ -235,33 +103,6 @@ Foam::scalar Foam::sphSystem::cflDeltaT(const sphRates& rates) const
     const scalar dtWalls =
         wallSpeed > 0 ? h/(eos.c0() + wallSpeed) : GREAT;
     return params.CFL*min(min(rates.dtForce, rates.dtViscous), dtWalls);
-}
-
-
-Foam::label Foam::sphSystem::advance
-(
-    const sphRates& rates,
-    const scalar dt,
-    const bool euler
-)
-{
-    return sphTimeSchemes::verletStep(*this, rates, dt, euler);
-}
-
-
-Foam::label Foam::sphSystem::step
-(
-    sphRates& rates,
-    const scalar dt,
-    const label stepIndex
-)
-{
-    if (models.timeScheme.type == timeSchemeModel::model::symplectic)
-    {
-        return sphTimeSchemes::symplecticStep(*this, rates, dt);
-    }
-    const bool euler = (stepIndex % models.timeScheme.verletSteps == 0);
-    return sphTimeSchemes::verletStep(*this, rates, dt, euler);
 }
 
 
@@ -292,39 +133,6 @@ Foam::label Foam::sphSystem::firstBadParticle() const
         }
     }
     return bad == labelMax ? -1 : bad;
-}
-
-
-void Foam::sphSystem::shepardFilter()
-{
-    sphDensityFilters::shepard(*this);
-}
-
-
-void Foam::sphSystem::filterDensity()
-{
-    switch (models.filter.type)
-    {
-        case densityFilterModel::model::shepard:
-            sphDensityFilters::shepard(*this);
-            break;
-        case densityFilterModel::model::mls:
-            sphDensityFilters::mls(*this);
-            break;
-        case densityFilterModel::model::none:
-            break;
-    }
-    if (decomposition)
-    {
-        // The halos take the filtered densities
-        prepare();
-        return;
-    }
-    updatePressure();
-    if (models.kernelCorrection.active())
-    {
-        sphKernelGradientCorrection::update(*this, Linv);
-    }
 }
 
 

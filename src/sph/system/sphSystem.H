@@ -9,9 +9,10 @@ Class
 Description
     The state of a WCSPH run and its physics: fluid and boundary particles,
     kernel, equation of state, gravity, the models and the cell-linked
-    lists, with the steps of the method (docs/method.md): rates, the time
-    scheme's update, the density filter, the CFL time step of Monaghan &
-    Kos, and the boundary densities of the modified dynamic boundaries.
+    lists, the rates' workspace, in parallel the decomposition and with
+    moving walls their motion; the CFL time step of Monaghan & Kos. The
+    operations of a step on it, in their order, are sphStep's (step/).
+    A system is ready once sphStep::start has run.
 
     The fluid particles are re-sorted by cell every step; the boundary
     particles once if their walls stand still, else every time the walls
@@ -32,12 +33,12 @@ SourceFiles
 #include "taitEquationOfState.H"
 #include "sphRates.H"
 #include "tensorField.H"
-#include "sphDecomposition.H"
 
 namespace Foam
 {
 
 class sphWallMotion;
+class sphDecomposition;
 
 class sphSystem
 {
@@ -121,50 +122,12 @@ public:
         //- Sort the fluid particles by cell
         void sortFluid();
 
-        //- Place the moving walls' particles at time t (nothing if the
-        //  walls stand still); sorted in the next prepare()
-        void placeWalls(const scalar t);
-
-        //- In parallel: hand over the fluid particles that changed rank
-        //  and rebuild the halos (unsorted); nothing in serial
-        void exchangeFluid();
-
-        //- Derive p, p/rho^2 and c of all particles from their densities;
-        //  with mdbc the boundary densities first come from the fluid
-        void updatePressure();
-
-        //- Exchange, sort, update the pressures, and what the rates need
-        //  beforehand (the kernel gradient correction)
-        void prepare();
-
-        //- Rates at the current state (prepare() first)
-        void computeRates(sphRates& rates) const;
-
         //- Time step from the CFL conditions
         scalar cflDeltaT(const sphRates& rates) const;
-
-        //- Advance by dt with the Verlet scheme: the Verlet step, or the
-        //  Euler step if euler. Returns the index of the first fluid
-        //  particle whose new state is not finite or whose density left
-        //  the allowed band, else -1.
-        label advance(const sphRates& rates, const scalar dt, const bool euler);
-
-        //- Take step number step of size dt with the selected time scheme,
-        //  rates holding the rates of the current (prepared) state; the
-        //  state is prepared afterwards only if the scheme needed a second
-        //  evaluation (with the walls placed at its time). Returns as
-        //  advance().
-        label step(sphRates& rates, const scalar dt, const label step);
 
         //- Check the fluid's new state: index of the first bad particle
         //  or -1
         label firstBadParticle() const;
-
-        //- Shepard filter of the fluid densities (prepare() first)
-        void shepardFilter();
-
-        //- The selected density filter (prepare() first)
-        void filterDensity();
 
         //- Remove fluid particles (sorted indices)
         void removeFluid(const labelUList& lost);

@@ -91,7 +91,8 @@ Foam::label Foam::sphTimeSchemes::symplecticStep
 (
     sphSystem& s,
     sphRates& rates,
-    const scalar dt
+    const scalar dt,
+    const std::function<void(scalar)>& evaluateAt
 )
 {
     const scalar halfDt = 0.5*dt;
@@ -118,9 +119,7 @@ Foam::label Foam::sphTimeSchemes::symplecticStep
     }
 
     // Rates at the half step, the walls there too
-    s.placeWalls(s.wallTime + halfDt);
-    s.prepare();
-    s.computeRates(rates);
+    evaluateAt(s.wallTime + halfDt);
 
     // Corrector: v and rho over the whole step with the half-step rates;
     // the second half of the drift with the new velocity (plus the XSPH

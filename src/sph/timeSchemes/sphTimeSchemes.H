@@ -24,6 +24,7 @@ SourceFiles
 #define sphTimeSchemes_H
 
 #include "sphSystem.H"
+#include <functional>
 
 namespace Foam
 {
@@ -38,7 +39,15 @@ label verletStep
     const bool euler
 );
 
-label symplecticStep(sphSystem& s, sphRates& rates, const scalar dt);
+//- evaluateAt(t): the rates at time t of the predicted state into rates
+//  (the walls placed at t, the state prepared)
+label symplecticStep
+(
+    sphSystem& s,
+    sphRates& rates,
+    const scalar dt,
+    const std::function<void(scalar)>& evaluateAt
+);
 
 } // End namespace sphTimeSchemes
 } // End namespace Foam

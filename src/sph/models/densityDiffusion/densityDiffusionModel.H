@@ -35,6 +35,7 @@ SourceFiles
 #define densityDiffusionModel_H
 
 #include "sphSettings.H"
+#include "sphPairPolicy.H"
 #include "vector.H"
 
 namespace Foam
@@ -50,17 +51,10 @@ namespace sphPair
 // docs/method.md section 3a)
 
 struct noDiffusion
+:
+    public readsNothing
 {
     static constexpr bool active = false;
-
-    template<class T>
-    struct particle {};
-
-    template<class T>
-    particle<T> load(const label) const
-    {
-        return {};
-    }
 
     template<class T, label L>
     struct sums {};

@@ -24,6 +24,7 @@ SourceFiles
 #define kernelCorrectionModel_H
 
 #include "sphSettings.H"
+#include "sphPairPolicy.H"
 #include "tensor.H"
 
 namespace Foam
@@ -35,17 +36,10 @@ namespace sphPair
 //- The kernel's gradient as it is (off, and lattice, whose factor is in
 //  the kernel)
 struct plainGradient
+:
+    public readsNothing
 {
     static constexpr bool active = false;
-
-    template<class T>
-    struct particle {};
-
-    template<class T>
-    particle<T> load(const label) const
-    {
-        return {};
-    }
 
     template<bool threeD, class T>
     inline void apply(const particle<T>&, T&, T&, T&) const

@@ -33,6 +33,7 @@ SourceFiles
 #define viscosityModel_H
 
 #include "sphSettings.H"
+#include "sphPairPolicy.H"
 #include "vector.H"
 #include "symmTensor.H"
 
@@ -127,17 +128,10 @@ struct laminarViscosity
 
 //- No stress term: the viscosity alone
 struct noStress
+:
+    public readsNothing
 {
     static constexpr bool active = false;
-
-    template<class T>
-    struct particle {};
-
-    template<class T>
-    particle<T> load(const label) const
-    {
-        return {};
-    }
 
     template<bool FluidPair, class T>
     inline void add
