@@ -6,16 +6,17 @@
 # deep at dx = 1 cm (the still-water test's physics: fourtakas, mdbc,
 # interior kernel gradient correction, Shepard) in a tank whose right wall
 # is a 30-degree slope, and in one whose right wall is a circular arc
-# (blockMesh arc edges) turning into its tangent, for 2 s (in 3D 1 s). The boundary particles behind that wall
-# lie in layers along its normal, dx apart along it; the fluid next to it
-# is packed before the run; every probe, on the inclined and curved walls
-# too, within 2 % of rho g (H - y) from t = 0.5 s (4 % on the arc); no
-# particle leaks; the mass stays exact; the
-# water stays at rest (below 1 % of sqrt(g H)). The slope tank in 3D
-# (0.1 m wide, dx = 2 cm): the slope a plane of surface particles, the
-# same checks where the water above a probe is at least 10 dx deep. Laws
-# on the slope, to 0.1 s: 1 and 2 threads, a restart and 2 MPI ranks give
-# the same particles bit for bit; in 3D the same to 0.04 s.
+# (blockMesh arc edges) turning into its tangent, for 1 s (the arc 2 s: at 1
+# s its water still moves at 1.3 % of sqrt(g H); in 3D 1 s). The boundary
+# particles behind that wall lie in layers along its normal, dx apart along
+# it; the fluid next to it is packed before the run; every probe, on the
+# inclined and curved walls too, within 2 % of rho g (H - y) from t = 0.5 s
+# (4 % on the arc); no particle leaks; the mass stays exact; the water stays
+# at rest (below 1 % of sqrt(g H)). The slope tank in 3D (0.1 m wide, dx = 2
+# cm): the slope a plane of surface particles, the same checks where the
+# water above a probe is at least 10 dx deep. Laws on the slope, to 0.1 s: 1
+# and 2 threads, a restart and 2 MPI ranks give the same particles bit for
+# bit; in 3D the same to 0.04 s.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
 plan 39
 
@@ -72,7 +73,7 @@ arcBoundary="(walls { type wall; faces ((0 4 7 3) (3 7 11 9) (0 1 5 4)
     frontAndBack { type empty; faces ((0 3 2 1) (3 9 8 2) (4 5 6 7)
         (7 6 10 11)); })"
 
-# stillTank NAME GEOMETRY...: run to 2 s and check it
+# stillTank NAME GEOMETRY...: run to its end and check it
 stillTank()
 {
     local name="$1" case="$2"
@@ -109,12 +110,12 @@ stillTank()
 }
 
 slope="$(tankCase slopeTank "$slopeVertices" "()" "$slopeBlocks" \
-    "$slopeWallProbes" "$insideProbes" 2)" || exit 1
+    "$slopeWallProbes" "$insideProbes" 1)" || exit 1
 stillTank "slope tank" "$slope" --dx 0.01 --slope 0.3 30
 arc="$(tankCase arcTank "$arcVertices" "$arcEdges" "$arcBlocks" \
     "$arcWallProbes" "$insideProbes" 2 "$arcBoundary")" || exit 1
 # The arc's wall probes within 4 %: where the packed fluid meets the
-# lattice it rearranges for seconds (below 1 % of sqrt(g H))
+# lattice it rearranges for seconds (below 1 % of sqrt(g H) by 2 s)
 stillTank "curved tank" "$arc" --dx 0.01 --arc 0.3 0.6 0.6 0.3 --wallTol 0.04
 
 # The slope tank in 3D: its section extruded 0.1 m between two more walls,

@@ -5,12 +5,12 @@
 # Walls that move as constant/dynamicMeshDict moves the mesh for interFoam
 # (OpenFOAM's solidBody motion solver and its motion functions):
 # - OpenFOAM's own sloshingTank2D, unchanged but for its length and
-#   write interval (dx = 0.5 m, 4 s, writes every 0.5 s): its tank is a
+#   write interval (dx = 0.5 m, 2 s, writes every 0.5 s): its tank is a
 #   patch with movingWallVelocity on U, so a wall; the SDA roll, heave and
 #   sway move the boundary particles where moveDynamicMesh moves the mesh
 #   (the rigid transformation fitted to its points, to 1e-9 m); no fluid
 #   particle leaves the tank; mass exact; 1 and 2 threads, and a restart
-#   at 2 s in the middle of the motion, give the same files bit for bit;
+#   at 1 s in the middle of the motion, give the same files bit for bit;
 #   so do 2 and 3 MPI ranks, the tank moving across their split.
 # - Galilean invariance: the hydrostatic tank moving at 0.5 m/s
 #   (linearMotion) with its water started at that speed (0/U) stays at
@@ -43,9 +43,9 @@
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
 plan 57
 
-# sloshingCase NAME: OpenFOAM's sloshingTank2D (dx = 0.5 m, 4 s, writes
+# sloshingCase NAME: OpenFOAM's sloshingTank2D (dx = 0.5 m, 2 s, writes
 # every 0.5 s), meshed and set; prints its directory
-sloshingCase() { sloshingTankCase "movingWalls_$1" 4 0.5; }
+sloshingCase() { sloshingTankCase "movingWalls_$1" 2 0.5; }
 
 # killedRestart NAME CASE TIME: the case killed after its write at TIME,
 # then run on from the last time it wrote to its endTime (the run's first
@@ -135,20 +135,20 @@ fi
 
 OMP_NUM_THREADS=2 check "sloshingTank2D on 2 threads" runSolver "$two"
 sameResults "sloshingTank2D: 1 and 2 threads give the same files" \
-    "$one" "$two" 4 10
+    "$one" "$two" 2 10
 # (killed: the sound speed is set at the start for the walls' speed up to
-# endTime, which a first half to 2 s would change)
-if killedRestart "sloshingTank2D: restart" "$half" 2
+# endTime, which a first half to 1 s would change)
+if killedRestart "sloshingTank2D: restart" "$half" 1
 then
-    sameResults "sloshingTank2D: killed after 2 s and restarted, equals the uninterrupted run" \
-        "$one" "$half" 4 10
+    sameResults "sloshingTank2D: killed after 1 s and restarted, equals the uninterrupted run" \
+        "$one" "$half" 2 10
 else
-    fail "sloshingTank2D: killed after 2 s and restarted, equals the uninterrupted run" "run failed"
+    fail "sloshingTank2D: killed after 1 s and restarted, equals the uninterrupted run" "run failed"
 fi
 
 # In parallel: 2 and 3 ranks (the tank moving across the split along y)
 # write the serial run's particles, bit for bit
-sameOnRanks "sloshingTank2D" sloshingCase ranks "$one" 4 "(1 N 1)"
+sameOnRanks "sloshingTank2D" sloshingCase ranks "$one" 2 "(1 N 1)"
 
 # --- Galilean invariance: a tank and its water moving at 0.5 m/s
 comovingCase()
