@@ -215,10 +215,7 @@ void Foam::sphStateIO::readCloud
             typedef typename std::decay_t<decltype(a)>::value_type Type;
             if constexpr (!std::is_same<Type, char>::value)
             {
-                const bool read =
-                    static_cast<const void*>(&a)
-                 != static_cast<const void*>(&fluid.r);
-                if (f.is(sphParticles::restarts) && read)
+                if (f.is(sphParticles::restarts))
                 {
                     a = readField<Type>
                     (

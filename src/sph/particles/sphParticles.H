@@ -110,7 +110,11 @@ public:
         static void forEachField(Visitor&& visit, Sets&... sets)
         {
             constexpr unsigned state = sized | travels | written | restarts;
-            visit(fieldInfo{"position", state}, sets.r...);
+            // (a restart reads it first, for the number of particles)
+            visit
+            (
+                fieldInfo{"position", sized | travels | written}, sets.r...
+            );
             visit(fieldInfo{"U", state | shown}, sets.u...);
             visit(fieldInfo{"UPrev", state}, sets.uPrev...);
             visit(fieldInfo{"rho", state | shown}, sets.rho...);
