@@ -139,6 +139,14 @@ int stepNumber(const Foam::sphSeriesEntry& e)
     return std::stoi(e.file.substr(5));
 }
 
+
+//- The dataset of component d of a shown array: a scalar under its own
+//  name, a vector as its components (U as Ux, Uy, Uz, H5Part's names)
+std::string componentName(const Foam::sphParticleArray& field, const int d)
+{
+    return field.nComponents == 1 ? field.name : field.name + "xyz"[d];
+}
+
 }
 
 
@@ -245,8 +253,7 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
         }
         writeDataset(group, "xyz", H5T_NATIVE_DOUBLE, xyz, where, 3);
     }
-    // The arrays the field table shows: a vector as its components
-    // (U as Ux, Uy, Uz, H5Part's names), a scalar as itself
+    // The arrays the field table shows, by component
     for (std::size_t f = 0; sets.size() && f < sets[0].fields.size(); ++f)
     {
         const sphParticleArray& field = sets[0].fields[f];
@@ -254,17 +261,9 @@ Foam::sphSeriesEntry Foam::sphH5PartWriter::appendStep
         {
             return s.fields[f].values;
         };
-        if (field.nComponents == 1)
+        for (int d = 0; d < field.nComponents; ++d)
         {
-            writeDataset(group, field.name.c_str(), H5T_NATIVE_DOUBLE, component(values, 0, 1), where);
-        }
-        else
-        {
-            const char* axes = "xyz";
-            for (int d = 0; d < field.nComponents; ++d)
-            {
-                writeDataset(group, (field.name + axes[d]).c_str(), H5T_NATIVE_DOUBLE, component(values, d, field.nComponents), where);
-            }
+            writeDataset(group, componentName(field, d).c_str(), H5T_NATIVE_DOUBLE, component(values, d, field.nComponents), where);
         }
     }
 
@@ -334,21 +333,14 @@ void Foam::sphH5PartWriter::writeXdmf
     const std::vector<sphParticleArray>& fields
 )
 {
-    // The datasets appendStep writes: the shown arrays (a vector as its
-    // components), id and type
+    // The datasets appendStep writes: the shown arrays by component, id
+    // and type
     std::vector<std::string> names;
     for (const sphParticleArray& f : fields)
     {
-        if (f.nComponents == 1)
+        for (int d = 0; d < f.nComponents; ++d)
         {
-            names.push_back(f.name);
-        }
-        else
-        {
-            for (int d = 0; d < f.nComponents; ++d)
-            {
-                names.push_back(f.name + "xyz"[d]);
-            }
+            names.push_back(componentName(f, d));
         }
     }
     names.push_back("id");
