@@ -291,23 +291,19 @@ void fluidRates(const sphSystem& s, const Terms& terms, sphRates& rates)
             addWalls(std::false_type());
         }
 
-        vector acc(Zero);
-        scalar drhoi = 0;
         scalar maxMui = 0;
         for (label l = 0; l < L; ++l)
         {
-            acc += vector(S.ax[l], S.ay[l], S.az[l]);
-            drhoi += scalar(S.drho[l]);
             maxMui = max(maxMui, scalar(S.maxMu[l]));
         }
 
         const vector ui = F.u[i];
-        const vector a = acc + g;
+        const vector a = sphPair::laneSum(S.ax, S.ay, S.az) + g;
         rates.dudt[i] = a;
         vector drdt = terms.xsph.velocity(S.xsph, ui);
         terms.shift.correct(S.shift, ui, drdt);
         rates.drdt[i] = drdt;
-        rates.drhodtFluid[i] = drhoi;
+        rates.drhodtFluid[i] = sphPair::laneSum(S.drho);
         if (diffusion)
         {
             rates.diffusionDiagonal[i] = terms.diff.diagonal(S.diff);

@@ -149,12 +149,7 @@ struct weightedDiffusion
     template<class T, label L>
     scalar diagonal(const sums<T, L>& S) const
     {
-        scalar d = 0;
-        for (label l = 0; l < L; ++l)
-        {
-            d += scalar(S.diag[l]);
-        }
-        return d;
+        return laneSum(S.diag);
     }
 };
 

@@ -25,7 +25,7 @@ SourceFiles
 #define shiftingModel_H
 
 #include "sphSettings.H"
-#include "vector.H"
+#include "sphPairPolicy.H"
 
 namespace Foam
 {
@@ -110,18 +110,10 @@ struct particleShifting
         const sums<T, L>& S, const vector& ui, vector& drdt
     ) const
     {
-        vector gradC(Zero);
-        scalar divr = 0;
-        scalar mb = 0;
-        for (label l = 0; l < L; ++l)
+        const bool interior = laneSum(S.divr) >= surfaceDivR;
+        if (interior && (nearWalls || laneSum(S.mb) == 0))
         {
-            gradC += vector(S.cx[l], S.cy[l], S.cz[l]);
-            divr += scalar(S.divr[l]);
-            mb += scalar(S.mb[l]);
-        }
-        if (divr >= surfaceDivR && (nearWalls || mb == 0))
-        {
-            drdt -= (factor*mag(ui))*gradC;
+            drdt -= (factor*mag(ui))*laneSum(S.cx, S.cy, S.cz);
         }
     }
 };

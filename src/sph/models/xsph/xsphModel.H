@@ -19,7 +19,7 @@ Description
 #define xsphModel_H
 
 #include "sphSettings.H"
-#include "vector.H"
+#include "sphPairPolicy.H"
 
 namespace Foam
 {
@@ -89,12 +89,7 @@ struct xsphVelocity
     template<class T, label L>
     inline vector velocity(const sums<T, L>& S, const vector& ui) const
     {
-        vector xsph(Zero);
-        for (label l = 0; l < L; ++l)
-        {
-            xsph += vector(S.sx[l], S.sy[l], S.sz[l]);
-        }
-        return ui + epsilon*xsph;
+        return ui + epsilon*laneSum(S.sx, S.sy, S.sz);
     }
 };
 
