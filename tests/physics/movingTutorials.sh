@@ -84,7 +84,7 @@ runsAsOpenFOAM()
         return
     fi
     seeded="$(sed -n 's/^ *fluid particles \([0-9]*\),.*/\1/p' "$c/log.sphFoam" | head -n 1)"
-    lost="$(grep "particles = " "$c/log.sphFoam" | tail -n 1 | sed -n 's/.*(lost \([0-9]*\)).*/\1/p')"
+    lost="$(grep "particles = " "$c/log.sphFoam" | tail -n 1 | sed -n 's/.*(lost \([0-9]*\),.*/\1/p')"
     if [ -n "$seeded" ] && [ -n "$lost" ] && [ $((1000*lost)) -le "$seeded" ]
     then
         pass "$name: $lost of $seeded particles lost, at most 0.1 %"

@@ -25,7 +25,7 @@ allKept()
     seeded="$(sed -n 's/^ *fluid particles \([0-9]*\),.*/\1/p' \
         "$2/log.sphFoam" | head -n 1)"
     last="$(grep "particles = " "$2/log.sphFoam" | tail -n 1)"
-    if [ -n "$seeded" ] && [[ "$last" == *"particles = $seeded (lost 0)"* ]]
+    if [ -n "$seeded" ] && [[ "$last" == *"particles = $seeded (lost 0, out 0)"* ]]
     then
         pass "$1: all $seeded particles kept, mass exact"
     else

@@ -35,6 +35,16 @@ const Foam::sphSystem* Foam::sphSampling::find
 }
 
 
+const Foam::sphParticleCount& Foam::sphSampling::count
+(
+    const objectRegistry& obr
+)
+{
+    return obr.lookupObject<sphSystemObject>(sphSystemObject::typeName)
+        .count();
+}
+
+
 Foam::sphSampling::sample Foam::sphSampling::interpolate
 (
     const sphSystem& s,

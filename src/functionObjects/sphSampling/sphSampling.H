@@ -37,6 +37,7 @@ SourceFiles
 #define sphSampling_H
 
 #include "sphSystem.H"
+#include "sphParticleCount.H"
 #include "functionObject.H"
 #include "fvMesh.H"
 
@@ -60,6 +61,9 @@ namespace sphSampling
         const functionObject& fo,
         bool& warned
     );
+
+    //- The running system's particle count (find must have found it)
+    const sphParticleCount& count(const objectRegistry& obr);
 
     //- Values at point x
     sample interpolate(const sphSystem& s, const point& x);

@@ -30,11 +30,7 @@ Foam::functionObjects::sphWaterVolume::sphWaterVolume
 {}
 
 
-bool Foam::functionObjects::sphWaterVolume::measure
-(
-    scalar& volume,
-    scalar& mass
-)
+bool Foam::functionObjects::sphWaterVolume::measure(balance& b)
 {
     const sphSystem* s = sphSampling::find(mesh_, *this, warned_);
     if (!s)
@@ -42,9 +38,13 @@ bool Foam::functionObjects::sphWaterVolume::measure
         return false;
     }
     const sphParticles& F = s->fluid;
+    const sphParticleCount& count = sphSampling::count(mesh_);
     const scalar d = sphSampling::depth(mesh_);
     const scalarField V(F.m/F.rho);
-    volume = d*sphSampling::sumByCell(s->fluidCells, F, V);
-    mass = d*sphSampling::sumByCell(s->fluidCells, F, F.m);
+    b.volume = d*sphSampling::sumByCell(s->fluidCells, F, V);
+    b.mass = d*sphSampling::sumByCell(s->fluidCells, F, F.m);
+    b.in = d*count.massCreated;
+    b.out = d*count.massOut;
+    b.lost = d*count.massLost;
     return true;
 }

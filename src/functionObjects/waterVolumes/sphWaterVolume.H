@@ -33,7 +33,7 @@ class sphWaterVolume
 
 protected:
 
-    virtual bool measure(scalar& volume, scalar& mass);
+    virtual bool measure(balance& b);
 
 public:
 

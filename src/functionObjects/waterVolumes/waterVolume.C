@@ -6,6 +6,7 @@
 
 #include "waterVolume.H"
 #include "functionObjectTools.H"
+#include "surfaceFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -28,15 +29,56 @@ Foam::functionObjects::waterVolume::waterVolume
     waterVolumeBase(name, runTime, dict),
     alphaName_(dict.getOrDefault<word>("alpha", "alpha.water")),
     rho0_(dict.getOrDefault<scalar>("rho0", 1000)),
-    warned_(false)
+    warned_(false),
+    massIn_(getProperty<scalar>("massIn", 0)),
+    massOut_(getProperty<scalar>("massOut", 0))
 {}
 
 
-bool Foam::functionObjects::waterVolume::measure
-(
-    scalar& volume,
-    scalar& mass
-)
+bool Foam::functionObjects::waterVolume::execute()
+{
+    const volScalarField* alpha =
+        functionObjectTools::findAlpha(mesh_, *this, alphaName_, warned_);
+    const surfaceScalarField* phi =
+        mesh_.findObject<surfaceScalarField>("phi");
+    if (!alpha || !phi)
+    {
+        return true;
+    }
+    const surfaceScalarField* alphaPhi =
+        mesh_.findObject<surfaceScalarField>
+        (
+            IOobject::groupName("alphaPhi0", alpha->group())
+        );
+    const scalar dt = time_.deltaTValue();
+    scalar in = 0;
+    scalar out = 0;
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (mesh_.boundary()[patchi].coupled())
+        {
+            continue;
+        }
+        const scalarField flux
+        (
+            alphaPhi
+          ? alphaPhi->boundaryField()[patchi]
+          : phi->boundaryField()[patchi]*alpha->boundaryField()[patchi]
+        );
+        for (const scalar f : flux)
+        {
+            if (f > 0) out += f; else in -= f;
+        }
+    }
+    massIn_ += rho0_*dt*returnReduce(in, sumOp<scalar>());
+    massOut_ += rho0_*dt*returnReduce(out, sumOp<scalar>());
+    setProperty("massIn", massIn_);
+    setProperty("massOut", massOut_);
+    return true;
+}
+
+
+bool Foam::functionObjects::waterVolume::measure(balance& b)
 {
     const volScalarField* alpha =
         functionObjectTools::findAlpha(mesh_, *this, alphaName_, warned_);
@@ -44,7 +86,9 @@ bool Foam::functionObjects::waterVolume::measure
     {
         return false;
     }
-    volume = gSum(alpha->primitiveField()*mesh_.V());
-    mass = rho0_*volume;
+    b.volume = gSum(alpha->primitiveField()*mesh_.V());
+    b.mass = rho0_*b.volume;
+    b.in = massIn_;
+    b.out = massOut_;
     return true;
 }

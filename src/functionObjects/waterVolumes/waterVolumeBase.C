@@ -22,19 +22,20 @@ Foam::functionObjects::waterVolumeBase::waterVolumeBase
 
 bool Foam::functionObjects::waterVolumeBase::write()
 {
-    scalar volume = 0;
-    scalar mass = 0;
-    if (!measure(volume, mass))
+    balance b;
+    if (!measure(b))
     {
         return true;
     }
     if (!file_)
     {
         file_ = functionObjectTools::newFile(*this, time_, "volume.dat");
-        *file_ << "# Water volume and mass (" << type() << ")" << nl
-            << "# Time" << tab << "volume" << tab << "mass" << endl;
+        *file_ << "# Water volume and mass (" << type() << "); the mass"
+            << " that came in, went out and was lost since the run began"
+            << nl << "# Time" << tab << "volume" << tab << "mass" << tab
+            << "in" << tab << "out" << tab << "lost" << endl;
     }
-    *file_ << time_.timeOutputValue() << tab << volume << tab << mass
-        << endl;
+    *file_ << time_.timeOutputValue() << tab << b.volume << tab << b.mass
+        << tab << b.in << tab << b.out << tab << b.lost << endl;
     return true;
 }

@@ -46,6 +46,7 @@ Foam::sphParameters::sphParameters
     meshFields = settings.getOnOff("meshFields", true);
 
     maxLostFraction = settings.getScalar("maxLostFraction", 0.01, 0, 1);
+    maxOutFraction = settings.getScalar("maxOutFraction", 1, 0, 1);
 
     const Pair<scalar> band =
         settings.getOrDefault<Pair<scalar>>("densityRange", {0.7, 1.3});

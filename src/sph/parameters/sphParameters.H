@@ -71,8 +71,13 @@ public:
         //  OpenFOAM's own function objects of the case (sphMeshFields)
         bool meshFields;
 
-        //- Stop when more than this fraction of fluid particles is lost
+        //- Stop when more than this fraction of the fluid particles is
+        //  lost (left through a wall)
         scalar maxLostFraction;
+
+        //- Stop when more than this fraction has gone out through open
+        //  patches (1: never, as interFoam)
+        scalar maxOutFraction;
 
         //- Allowed fluid density band, relative to rho0
         scalar minDensityRatio;

@@ -9,8 +9,10 @@ Class
 Description
     Voxels of the seeding lattice (spacing dx, one voxel across the empty
     direction of a 2D case), each marked inside the mesh, outside it, or
-    cut by its boundary. A fluid particle in an outside voxel, or beyond
-    the lattice, has left the mesh; the test is one look-up per particle.
+    cut by its boundary; an outside voxel nearer an open patch than a
+    wall is past the open patch. A fluid particle in an outside voxel, or
+    beyond the lattice, has left the mesh (gone out if past an open patch,
+    lost through a wall otherwise); the test is one look-up per particle.
 
 \*---------------------------------------------------------------------------*/
 
@@ -28,7 +30,7 @@ class sphDomainMask
 {
 public:
 
-    enum state : char { OUTSIDE = 0, CUT = 1, INSIDE = 2 };
+    enum state : char { OUTSIDE = 0, CUT = 1, INSIDE = 2, PAST_OPEN = 3 };
 
     //- Lower corner of the first voxel
     point origin;
@@ -63,8 +65,8 @@ public:
         return centre(idx % n.x(), (idx/n.x()) % n.y(), idx/(n.x()*n.y()));
     }
 
-    //- Whether p lies beyond the lattice or in an outside voxel
-    bool outside(const point& p) const
+    //- The state of p's voxel; OUTSIDE beyond the lattice
+    state at(const point& p) const
     {
         label ijk[3];
         for (direction d = 0; d < 3; ++d)
@@ -72,11 +74,18 @@ public:
             const scalar s = (p[d] - origin[d])/spacing[d];
             if (!(s >= 0 && s < n[d]))
             {
-                return true;
+                return OUTSIDE;
             }
             ijk[d] = label(s);
         }
-        return states[index(ijk[0], ijk[1], ijk[2])] == OUTSIDE;
+        return state(states[index(ijk[0], ijk[1], ijk[2])]);
+    }
+
+    //- Whether p lies beyond the lattice or in an outside voxel
+    bool outside(const point& p) const
+    {
+        const state s = at(p);
+        return s == OUTSIDE || s == PAST_OPEN;
     }
 };
 

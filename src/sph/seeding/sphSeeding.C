@@ -738,6 +738,16 @@ void seedingStages::placeBoundary()
         {
             mask.states[idx] = sphDomainMask::CUT;
         }
+        else if
+        (
+            !inside[idx] && nearest[n].dOpen2 < VGREAT
+         && nearest[n].dOpen2 <= nearest[n].dWall2
+        )
+        {
+            // Water here went out through the open patch (at a corner,
+            // as near to it as to the wall: over the wall's top)
+            mask.states[idx] = sphDomainMask::PAST_OPEN;
+        }
         nearestWall w = nearest[n];
         if (!drawnBack.empty() && !inside[idx])
         {

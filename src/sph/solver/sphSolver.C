@@ -9,6 +9,8 @@
 #include "sphStateIO.H"
 #include "uniformDimensionedFields.H"
 #include "cpuTime.H"
+#include "fromEveryRank.H"
+#include "Tuple2.H"
 
 Foam::label Foam::sphSolver::nParticles(const sphParticles& particles)
 {
@@ -254,7 +256,7 @@ void Foam::sphSolver::makeSystem
     );
     sphStep::start(system_());
 
-    registration_.reset(new sphSystemObject(mesh_, system_()));
+    registration_.reset(new sphSystemObject(mesh_, system_(), count_));
 
     params_.settings.report(Info);
 
@@ -318,7 +320,33 @@ Foam::scalar Foam::sphSolver::chooseDeltaT(scalar& target) const
 }
 
 
-void Foam::sphSolver::removeLostParticles()
+namespace
+{
+
+//- The sum of the particles' masses in the order of their ids, over all
+//  ranks: the same bits on any number of ranks and threads
+Foam::scalar massById(const Foam::sphParticles& P, const Foam::labelUList& which)
+{
+    using namespace Foam;
+    List<Tuple2<label, scalar>> mine(which.size());
+    forAll(which, k)
+    {
+        mine[k] = Tuple2<label, scalar>(P.id[which[k]], P.m[which[k]]);
+    }
+    List<Tuple2<label, scalar>> all(fromEveryRank(mine));
+    Foam::sort(all);
+    scalar sum = 0;
+    for (const Tuple2<label, scalar>& x : all)
+    {
+        sum += x.second();
+    }
+    return sum;
+}
+
+} // End anonymous namespace
+
+
+void Foam::sphSolver::removeLeavingParticles()
 {
     sphSystem& s = system_();
     const List<septernion> frames
@@ -328,51 +356,86 @@ void Foam::sphSolver::removeLostParticles()
       : List<septernion>()
     );
 
-    // The test in parallel, the list in particle order
+    // The test in parallel, the lists in particle order
     const label n = s.fluid.size();
-    List<char> outside(n);
+    List<char> where(n);
     #pragma omp parallel for schedule(static)
     for (label i = 0; i < n; ++i)
     {
         // A halo particle is its owner's to count; the exchange drops it
-        outside[i] = !s.fluid.halo[i] && outsideDomain(s.fluid.r[i], frames);
+        where[i] =
+            s.fluid.halo[i]
+          ? sphDomainMask::INSIDE
+          : domainState(s.fluid.r[i], frames);
     }
+    DynamicList<label> leaving;
     DynamicList<label> lost;
-    forAll(outside, i)
+    DynamicList<label> out;
+    forAll(where, i)
     {
-        if (outside[i])
+        if (where[i] == sphDomainMask::OUTSIDE)
         {
             lost.append(i);
+            leaving.append(i);
+        }
+        else if (where[i] == sphDomainMask::PAST_OPEN)
+        {
+            out.append(i);
+            leaving.append(i);
         }
     }
     const label nLostNow = returnReduce(lost.size(), sumOp<label>());
-    if (nLostNow == 0)
+    const label nOutNow = returnReduce(out.size(), sumOp<label>());
+    if (nLostNow == 0 && nOutNow == 0)
     {
         return;
     }
 
-    count_.lost += nLostNow;
-    Info<< "Lost " << nLostNow << " fluid particle(s) that left the mesh"
-        << " at time " << runTime_.timeName() << " (" << count_.lost
-        << " in all)" << endl;
-    if (lost.size())
+    if (nOutNow && count_.out == 0)
     {
-        // From every rank that lost one (the master's log shows its own)
-        Pout
-            << "    e.g. particle " << s.fluid.id[lost[0]] << " at "
-            << s.fluid.r[lost[0]] << endl;
+        // Once; the log's lines count them from here
+        Info<< "Fluid particles go out through open patches from time "
+            << runTime_.timeName() << " (counted as out, as the water"
+            << " interFoam lets out)" << endl;
     }
-    s.removeFluid(lost);
+    count_.lost += nLostNow;
+    count_.out += nOutNow;
+    count_.massLost += massById(s.fluid, lost);
+    count_.massOut += massById(s.fluid, out);
+    if (nLostNow)
+    {
+        Info<< "Lost " << nLostNow << " fluid particle(s) that left the mesh"
+            << " through a wall at time " << runTime_.timeName() << " ("
+            << count_.lost << " in all)" << endl;
+        if (lost.size())
+        {
+            // From every rank that lost one (the master's log shows its own)
+            Pout
+                << "    e.g. particle " << s.fluid.id[lost[0]] << " at "
+                << s.fluid.r[lost[0]] << endl;
+        }
+    }
+    s.removeFluid(leaving);
 
-    if (count_.lost > params_.maxLostFraction*count_.seeded)
+    const label total = count_.seeded + count_.created;
+    if (count_.lost > params_.maxLostFraction*total)
     {
         FatalErrorInFunction
             << "At time " << runTime_.timeName() << " " << count_.lost
-            << " of " << count_.seeded << " fluid particles have left the mesh, more"
-            << " than maxLostFraction " << params_.maxLostFraction
-            << " (constant/sphProperties)." << nl
+            << " of " << total << " fluid particles have left the mesh"
+            << " through its walls, more than maxLostFraction "
+            << params_.maxLostFraction << " (constant/sphProperties)." << nl
             << "    Check that the walls are of type wall, or reduce CFL."
             << " Times written so far are complete." << exit(FatalError);
+    }
+    if (count_.out > params_.maxOutFraction*total)
+    {
+        FatalErrorInFunction
+            << "At time " << runTime_.timeName() << " " << count_.out
+            << " of " << total << " fluid particles have gone out through"
+            << " open patches, more than maxOutFraction "
+            << params_.maxOutFraction << " (constant/sphProperties)." << nl
+            << "    Times written so far are complete." << exit(FatalError);
     }
 }
 
@@ -418,7 +481,7 @@ void Foam::sphSolver::log(const clockTime& clock) const
         << "deltaT = " << runTime_.deltaTValue()
         << "  step = " << step_
         << "  particles = " << nParticles(system_->fluid)
-        << " (lost " << count_.lost << ")" << nl
+        << " (lost " << count_.lost << ", out " << count_.out << ")" << nl
         << "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
         << "  ClockTime = " << runTime_.elapsedClockTime() << " s"
         << "  EstimatedTimeLeft = " << label(left + 0.5) << " s"
@@ -475,7 +538,7 @@ void Foam::sphSolver::run(const label maxSteps)
         ++stepsThisRun_;
         checkStep(bad);
 
-        removeLostParticles();
+        removeLeavingParticles();
 
         // Sorted and with its pressures: the state function objects and
         // writes see, and the next step starts from

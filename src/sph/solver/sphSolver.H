@@ -166,9 +166,10 @@ class sphSolver
         //- Time step for this step (CFL, limits, landing on writes)
         scalar chooseDeltaT(scalar& target) const;
 
-        //- Whether a fluid particle at p has left the domain (the seeded
-        //  domain, carried by the walls' motion)
-        bool outsideDomain
+        //- Where a fluid particle at p is in the seeded domain, carried by
+        //  the walls' motion: in it (INSIDE or CUT), past an open patch,
+        //  or OUTSIDE
+        sphDomainMask::state domainState
         (
             const point& p,
             const UList<septernion>& frames
@@ -178,7 +179,10 @@ class sphSolver
         //  sweep, and a check that the start does not move them
         void setUpWallMotion(const sphParticles& boundary, boundBox& gridBox);
 
-        void removeLostParticles();
+        //- Remove the fluid particles that left the domain this step:
+        //  out through an open patch, or lost through a wall (which stops
+        //  the run past maxLostFraction)
+        void removeLeavingParticles();
         //- Stop, on every rank, if any rank's step made a particle bad
         void checkStep(const label bad) const;
 

@@ -52,7 +52,7 @@ void Foam::sphSolver::setUpWallMotion
 }
 
 
-bool Foam::sphSolver::outsideDomain
+Foam::sphDomainMask::state Foam::sphSolver::domainState
 (
     const point& p,
     const UList<septernion>& frames
@@ -61,16 +61,23 @@ bool Foam::sphSolver::outsideDomain
     const sphDomainMask& mask = seeding_->mask;
     if (frames.empty())
     {
-        return mask.outside(p);
+        return mask.at(p);
     }
+    // In the domain of any frame is in; past an open patch of one, out
+    sphDomainMask::state where = sphDomainMask::OUTSIDE;
     for (const septernion& T : frames)
     {
-        if (!mask.outside(T.transformPoint(p)))
+        const sphDomainMask::state s = mask.at(T.transformPoint(p));
+        if (s == sphDomainMask::INSIDE || s == sphDomainMask::CUT)
         {
-            return false;
+            return s;
+        }
+        if (s == sphDomainMask::PAST_OPEN)
+        {
+            where = s;
         }
     }
-    return true;
+    return where;
 }
 
 

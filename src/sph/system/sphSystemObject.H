@@ -9,7 +9,8 @@ Class
 Description
     Registers the running sphSystem in the mesh's object registry, so that
     function objects (sphProbes, sphInterfaceHeight, ...) find the particles
-    as they find fields: mesh.findObject<sphSystemObject>(typeName).
+    as they find fields: mesh.findObject<sphSystemObject>(typeName), with
+    the run's particle count.
 
 \*---------------------------------------------------------------------------*/
 
@@ -20,6 +21,7 @@ Description
 #include "objectRegistry.H"
 #include "Time.H"
 #include "sphSystem.H"
+#include "sphParticleCount.H"
 
 namespace Foam
 {
@@ -29,12 +31,18 @@ class sphSystemObject
     public regIOobject
 {
     const sphSystem& system_;
+    const sphParticleCount& count_;
 
 public:
 
     TypeName("sphSystemObject");
 
-    sphSystemObject(const objectRegistry& obr, const sphSystem& system)
+    sphSystemObject
+    (
+        const objectRegistry& obr,
+        const sphSystem& system,
+        const sphParticleCount& count
+    )
     :
         regIOobject
         (
@@ -48,10 +56,14 @@ public:
                 true
             )
         ),
-        system_(system)
+        system_(system),
+        count_(count)
     {}
 
     const sphSystem& system() const { return system_; }
+
+    //- The run's fluid particles seeded, created and removed
+    const sphParticleCount& count() const { return count_; }
 
     virtual bool writeData(Ostream&) const { return true; }
 };

@@ -11,7 +11,10 @@ Description
     first time, created since (by inflow), and removed since, lost (left
     the mesh through a wall) or gone out (through an outflow). The cloud
     of any time holds seeded + created - lost - out of them, which a
-    restart checks; the run's state carries the count.
+    restart checks; the run's state carries the count, and the mass of
+    each kind (per unit depth in a 2D case, as the particles' masses), each
+    summed in the order of the particles' ids so that any number of ranks
+    gives the same bits.
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,6 +35,10 @@ public:
     label lost = 0;
     label out = 0;
 
+    scalar massCreated = 0;
+    scalar massLost = 0;
+    scalar massOut = 0;
+
     //- The fluid particles there are now
     label expected() const
     {
@@ -45,6 +52,9 @@ public:
         state.add("nCreated", created);
         state.add("nLost", lost);
         state.add("nOut", out);
+        state.add("massCreated", massCreated);
+        state.add("massLost", massLost);
+        state.add("massOut", massOut);
     }
 
     //- From the run's state (a state without inflow or outflow counts
@@ -55,6 +65,9 @@ public:
         created = state.getOrDefault<label>("nCreated", 0);
         lost = state.get<label>("nLost");
         out = state.getOrDefault<label>("nOut", 0);
+        massCreated = state.getOrDefault<scalar>("massCreated", 0);
+        massLost = state.getOrDefault<scalar>("massLost", 0);
+        massOut = state.getOrDefault<scalar>("massOut", 0);
     }
 
     //- What the count is made of, for messages

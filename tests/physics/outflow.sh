@@ -1,0 +1,112 @@
+#!/bin/bash
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+#
+# Water that leaves through an open patch goes out of the domain, as in
+# interFoam: the particles are removed and counted as out (not lost), the
+# run goes on (unless maxOutFraction says otherwise), sphWaterVolume's
+# balance holds to the bit, and threads, ranks and a restart give the same
+# bits.
+. "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
+plan 12
+
+endTime=0.3
+halfTime=0.1
+
+# makeCase NAME END: the hydrostatic tank with its right wall opened (the
+# face joins the atmosphere patch): the water runs out; prints the case
+makeCase()
+{
+    local case="$testRunDir/outflow_$1"
+    rm -rf "$case"
+    cp -r "$base" "$case"
+    setEntry "$case" system/controlDict endTime "$2"
+    echo "$case"
+}
+
+base="$testRunDir/outflowBase"
+rm -rf "$base"
+cp -r "$tutorials/hydrostaticTank" "$base"
+(cd "$base" && rm -rf 0 && cp -r 0.orig 0)
+/usr/bin/python3 - "$base/system/blockMeshDict" <<'PYEOF'
+import sys
+path = sys.argv[1]
+text = open(path).read()
+text = text.replace("            (1 2 6 5)\n", "", 1)
+text = text.replace("            (3 7 6 2)\n",
+                    "            (3 7 6 2)\n            (1 2 6 5)\n", 1)
+open(path, "w").write(text)
+PYEOF
+blockMesh -case "$base" > "$base/log.blockMesh" 2>&1
+setFields -case "$base" > "$base/log.setFields" 2>&1
+setEntry "$base" system/controlDict writeInterval $halfTime
+setEntry "$base" system/controlDict functions \
+    "{ volume { type sphWaterVolume; libs (\"libsphFunctionObjects.so\"); writeControl timeStep; writeInterval 10; } }"
+
+one="$(makeCase threads1 $endTime)" || exit 1
+if OMP_NUM_THREADS=1 runSolver "$one"
+then
+    pass "the tank drains through its open side to t = $endTime s (default maxLostFraction 0.01)"
+else
+    fail "the tank drains through its open side" \
+        "$(grep -m1 -A3 FATAL "$one/log.sphFoam" | tr '\n' ' ')"
+    exit 0
+fi
+
+# Counted: what is left plus what went out is what was seeded, none lost
+n0="$(sed -n 's/^    fluid particles \([0-9]*\),.*/\1/p' "$one/log.sphFoam")"
+last="$(grep "particles = " "$one/log.sphFoam" | tail -n 1)"
+left="$(echo "$last" | sed -n 's/.*particles = \([0-9]*\) (lost \([0-9]*\), out \([0-9]*\)).*/\1 \2 \3/p')"
+read -r nLeft nLost nOut <<< "$left"
+if [ -n "$nOut" ] && [ "$nLost" -eq 0 ] && [ $((100*nOut)) -gt "$n0" ] \
+    && [ $((nLeft + nOut)) -eq "$n0" ] \
+    && grep -q "^Fluid particles go out through open patches" "$one/log.sphFoam"
+then
+    pass "out, not lost: $nOut of $n0 particles went out, $nLeft are left, none lost"
+else
+    fail "out, not lost, and counted" "seeded '$n0', last line '$last'"
+fi
+runChecker "mass balance" "$testLib/checkMassBalance.py" \
+    "sphWaterVolume: inside + out = the start, to the bit" \
+    "$one/postProcessing/volume/0/volume.dat" out 0
+
+# interFoam's twin: the water's face fluxes through the open patch, summed
+# every step (to the file's 8 digits)
+vof="$(makeCase interFoam $endTime)" || exit 1
+setEntry "$vof" system/controlDict functions/volume/type waterVolume
+interFoam -case "$vof" > "$vof/log.interFoam" 2>&1
+runChecker "VOF mass balance" "$testLib/checkMassBalance.py" \
+    "waterVolume (interFoam): inside + out = the start" \
+    "$vof/postProcessing/volume/0/volume.dat" out 1e-6
+
+# A limit the case sets stops the run
+stops="$(makeCase stop $endTime)" || exit 1
+setEntry "$stops" constant/sphProperties maxOutFraction 0.05
+expectFailure "maxOutFraction 0.05 stops the run" "$stops" \
+    "fluid particles have gone out through open patches" \
+    "maxOutFraction 0.05"
+
+two="$(makeCase threads2 $endTime)" || exit 1
+OMP_NUM_THREADS=2 check "2-thread run" runSolver "$two"
+sameResults "1 and 2 threads give identical files" "$one" "$two" $endTime
+
+# Restarted half-way: the count and the balance go on from the state
+restart="$(makeCase restart $halfTime)" || exit 1
+OMP_NUM_THREADS=2 runSolver "$restart"
+setEntry "$restart" system/controlDict startFrom latestTime
+setEntry "$restart" system/controlDict endTime $endTime
+OMP_NUM_THREADS=2 check "restarted run" runSolver "$restart"
+sameResults "restart equals an uninterrupted run bit for bit" \
+    "$one" "$restart" $endTime
+
+# 2 and 3 ranks: the same particles, and the same balance file
+for n in 2 3
+do
+    par="$(makeCase ranks$n $endTime)" || exit 1
+    decompose "$par" simple $n
+    OMP_NUM_THREADS=1 runParallel "$par" $n
+    runChecker "$n ranks" "$testLib/checkSameParticles.py" \
+        "$n ranks: particles equal the serial run's" "$one" "$par" $endTime
+done
+sameFiles "3 ranks: sphWaterVolume writes the serial run's file" "$one" \
+    "$par" 1 postProcessing/volume/0/volume.dat
