@@ -7,7 +7,7 @@
 # writing its state; a restart after a change of dx or of the mesh stops
 # with the error that says so.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 30
+plan 32
 
 base="$(prepareCase "$tutorials/hydrostaticTank" badInputBase)" || exit 1
 props=constant/sphProperties
@@ -88,6 +88,21 @@ foamDictionary -entry boundaryField/walls/type -set zeroGradient "$c/0/U" \
     > /dev/null
 expectFailure "bad input: no wall patch" "$c" \
     "No wall patch" "walls" "type wall" "noSlip"
+
+# An open patch that brings water in (sphFoam has no inlets yet), and one
+# whose condition it cannot read: each stops, never a silent wall or sink
+c="$(variant inlet)"
+foamDictionary -entry boundaryField/atmosphere -set \
+    "{ type fixedValue; value uniform (0 -0.1 0); }" "$c/0/U" > /dev/null
+expectFailure "bad input: an inlet" "$c" \
+    "Open patch atmosphere has the condition fixedValue on U in 0/U" \
+    "cannot yet let water in" "pressureInletOutletVelocity"
+c="$(variant unreadOpenPatch)"
+foamDictionary -entry boundaryField/atmosphere/type -set mappedField \
+    "$c/0/U" > /dev/null
+expectFailure "bad input: an open patch's condition sphFoam cannot read" "$c" \
+    "Open patch atmosphere has the condition mappedField" \
+    "cannot read as an outflow or a wall" "inletOutlet"
 
 c="$(variant restartWithoutCloud)"
 mkdir -p "$c/0.5"

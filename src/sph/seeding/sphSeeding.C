@@ -12,6 +12,7 @@
 #include "treeDataFace.H"
 #include "indexedOctree.H"
 #include "sphWallPatches.H"
+#include "sphOpenPatches.H"
 #include "emptyPolyPatch.H"
 #include "IFstream.H"
 
@@ -970,6 +971,7 @@ Foam::sphSeeding::sphSeeding
         *this, mesh, search, dict, dx, nLayers, alpha, drawnBack
     );
     stages.checkWallPatches();
+    sphOpenPatches::check(mesh, wallPatches);
     stages.findMargin();
     stages.sizeLattice();
     stages.locateLattice();

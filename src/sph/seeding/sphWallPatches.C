@@ -19,33 +19,6 @@ const Foam::wordList Foam::sphWallPatches::wallConditions
 namespace
 {
 
-//- The boundaryField of U in the case's first time folder (empty if the
-//  case has none)
-Foam::dictionary firstVelocity(const Foam::polyMesh& mesh)
-{
-    using namespace Foam;
-    const Time& runTime = mesh.time();
-    const instantList times(Time::findTimes(runTime.path()));
-    for (const instant& t : times)
-    {
-        if (t.name() == runTime.constant())
-        {
-            continue;
-        }
-        // Read as a dictionary: a volVectorField's conditions need not be
-        // of libraries sphFoam loads
-        const fileName path(runTime.path()/t.name()/"U");
-        if (isFile(path))
-        {
-            IFstream is(path);
-            return dictionary(is).subOrEmptyDict("boundaryField");
-        }
-        break;
-    }
-    return dictionary();
-}
-
-
 //- Whether constant/waveProperties gives the patch an absorbing model
 bool absorbs(const Foam::polyMesh& mesh, const Foam::word& patchName)
 {
@@ -68,9 +41,11 @@ bool absorbs(const Foam::polyMesh& mesh, const Foam::word& patchName)
 }
 
 
-bool isZero(const Foam::dictionary& patchDict)
+}
+
+
+bool Foam::sphWallPatches::isZero(const dictionary& patchDict)
 {
-    using namespace Foam;
     if (!patchDict.found("value"))
     {
         return false;
@@ -85,6 +60,37 @@ bool isZero(const Foam::dictionary& patchDict)
     return mag(v) == 0;
 }
 
+
+Foam::dictionary Foam::sphWallPatches::firstConditions
+(
+    const polyMesh& mesh,
+    const word& field,
+    fileName* where
+)
+{
+    const Time& runTime = mesh.time();
+    const instantList times(Time::findTimes(runTime.path()));
+    for (const instant& t : times)
+    {
+        if (t.name() == runTime.constant())
+        {
+            continue;
+        }
+        // Read as a dictionary: a field's conditions need not be of
+        // libraries sphFoam loads
+        const fileName path(runTime.path()/t.name()/field);
+        if (isFile(path))
+        {
+            if (where)
+            {
+                *where = t.name()/field;
+            }
+            IFstream is(path);
+            return dictionary(is).subOrEmptyDict("boundaryField");
+        }
+        break;
+    }
+    return dictionary();
 }
 
 
@@ -92,7 +98,7 @@ Foam::boolList Foam::sphWallPatches::select(const polyMesh& mesh)
 {
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     boolList wall(patches.size(), false);
-    const dictionary U(firstVelocity(mesh));
+    const dictionary U(firstConditions(mesh, "U"));
     forAll(patches, patchi)
     {
         const polyPatch& pp = patches[patchi];
@@ -123,7 +129,7 @@ Foam::boolList Foam::sphWallPatches::absorbing(const polyMesh& mesh)
 {
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     boolList result(patches.size(), false);
-    const dictionary U(firstVelocity(mesh));
+    const dictionary U(firstConditions(mesh, "U"));
     forAll(patches, patchi)
     {
         const dictionary* d = U.findDict(patches[patchi].name(), keyType::REGEX);

@@ -39,6 +39,19 @@ extern const wordList wallConditions;
 //- A flag per patch of the mesh (the same on every rank)
 boolList select(const polyMesh& mesh);
 
+//- The boundaryField of a field in the case's first time folder, read as
+//  a dictionary (empty if the case has none), and where it was read
+//  (the time folder / the field)
+dictionary firstConditions
+(
+    const polyMesh& mesh,
+    const word& field,
+    fileName* where = nullptr
+);
+
+//- Whether a condition's value is uniform (0 0 0)
+bool isZero(const dictionary& patchDict);
+
 //- The patches that take up the waves for interFoam: waveVelocity on U
 //  with an absorbing model in constant/waveProperties (walls to select)
 boolList absorbing(const polyMesh& mesh);

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+-------------------------------------------------------------------------------
+Namespace
+    Foam::sphOpenPatches
+
+Description
+    The open patches of a case (of type patch and not walls, see
+    sphWallPatches) as sphFoam reads them from the U conditions of the
+    case's first time folder: water leaves through them freely (the
+    particles that cross them go out of the domain), which is what
+    interFoam's outflow conditions mean (outflowConditions). A condition
+    that brings water in (an inlet: a velocity into the domain, a flow
+    rate, a wave maker's waveVelocity) or that sphFoam cannot read stops the
+    run with an error naming the patch, the file and the condition, so that
+    an inlet is never silently a sink.
+
+SourceFiles
+    sphOpenPatches.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphOpenPatches_H
+#define sphOpenPatches_H
+
+#include "polyMesh.H"
+#include "boolList.H"
+
+namespace Foam
+{
+namespace sphOpenPatches
+{
+
+//- The U conditions of an open patch through which water leaves freely
+extern const wordList outflowConditions;
+
+//- The U conditions that bring water in
+extern const wordList inflowConditions;
+
+//- Check every open patch (wall: sphWallPatches::select); stops on an
+//  inlet or a condition sphFoam cannot read
+void check(const polyMesh& mesh, const boolList& wall);
+
+} // End namespace sphOpenPatches
+} // End namespace Foam
+
+#endif
