@@ -8,7 +8,7 @@
 # balance holds to the bit, and threads, ranks and a restart give the same
 # bits.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 12
+plan 15
 
 endTime=0.3
 halfTime=0.1
@@ -41,7 +41,7 @@ blockMesh -case "$base" > "$base/log.blockMesh" 2>&1
 setFields -case "$base" > "$base/log.setFields" 2>&1
 setEntry "$base" system/controlDict writeInterval $halfTime
 setEntry "$base" system/controlDict functions \
-    "{ volume { type sphWaterVolume; libs (\"libsphFunctionObjects.so\"); writeControl timeStep; writeInterval 10; } }"
+    "{ volume { type sphWaterVolume; libs (\"libsphFunctionObjects.so\"); writeControl timeStep; writeInterval 10; } discharge { type sphDischarge; libs (\"libsphFunctionObjects.so\"); patches (atmosphere); writeControl timeStep; writeInterval 1; } }"
 
 one="$(makeCase threads1 $endTime)" || exit 1
 if OMP_NUM_THREADS=1 runSolver "$one"
@@ -74,10 +74,40 @@ runChecker "mass balance" "$testLib/checkMassBalance.py" \
 # every step (to the file's 8 digits)
 vof="$(makeCase interFoam $endTime)" || exit 1
 setEntry "$vof" system/controlDict functions/volume/type waterVolume
+setEntry "$vof" system/controlDict functions/discharge/type discharge
 interFoam -case "$vof" > "$vof/log.interFoam" 2>&1
 runChecker "VOF mass balance" "$testLib/checkMassBalance.py" \
     "waterVolume (interFoam): inside + out = the start" \
     "$vof/postProcessing/volume/0/volume.dat" out 1e-6
+runChecker "VOF discharge" "$testLib/checkDischarge.py" \
+    "discharge (interFoam): its flow rate over the run is the water out" \
+    "$vof/postProcessing/discharge/0/discharge.dat" \
+    "$vof/postProcessing/volume/0/volume.dat" 1000 0.001
+
+# sphDischarge: the flux extrapolated to the patch from the slab inside
+# it. With shifting and XSPH off the particles move at their velocity (the
+# defaults' shifting carries the water out of the open side about 10 %
+# faster than its velocity: the particles by the opening lack neighbours
+# beyond it)
+flux="$(makeCase discharge $endTime)" || exit 1
+setEntry "$flux" constant/sphProperties shiftingCoefficient 0
+setEntry "$flux" constant/sphProperties xsphEpsilon 0
+OMP_NUM_THREADS=2 runSolver "$flux"
+runChecker "SPH discharge" "$testLib/checkDischarge.py" \
+    "sphDischarge: its flow rate over the run is the water out" \
+    "$flux/postProcessing/discharge/0/discharge.dat" \
+    "$flux/postProcessing/volume/0/volume.dat" 1000 0.05
+# sphVofCompare pairs the two discharges
+if sphVofCompare -sph "$flux" -vof "$vof" -out "$flux/compare" \
+        > "$flux/log.sphVofCompare" 2>&1 \
+    && grep -q "^## discharge" "$flux/compare/report.md" \
+    && [ -s "$flux/compare/discharge.png" ]
+then
+    pass "sphVofCompare compares the SPH and VOF discharges"
+else
+    fail "sphVofCompare compares the SPH and VOF discharges" \
+        "$(tail -n 3 "$flux/log.sphVofCompare")"
+fi
 
 # A limit the case sets stops the run
 stops="$(makeCase stop $endTime)" || exit 1

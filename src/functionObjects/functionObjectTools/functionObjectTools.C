@@ -6,6 +6,7 @@
 
 #include "functionObjectTools.H"
 #include "OSspecific.H"
+#include "surfaceFields.H"
 #include "sphSystemObject.H"
 
 void Foam::functionObjectTools::sumOverRanks(scalarField& values)
@@ -62,4 +63,33 @@ const Foam::volScalarField* Foam::functionObjectTools::findAlpha
         warned = true;
     }
     return alpha;
+}
+
+
+bool Foam::functionObjectTools::waterFlux
+(
+    const fvMesh& mesh,
+    const volScalarField& alpha,
+    const label patchi,
+    scalarField& flux
+)
+{
+    const surfaceScalarField* phi = mesh.findObject<surfaceScalarField>("phi");
+    if (!phi)
+    {
+        return false;
+    }
+    const surfaceScalarField* alphaPhi =
+        mesh.findObject<surfaceScalarField>
+        (
+            IOobject::groupName("alphaPhi0", alpha.group())
+        );
+    flux =
+        alphaPhi
+      ? scalarField(alphaPhi->boundaryField()[patchi])
+      : scalarField
+        (
+            phi->boundaryField()[patchi]*alpha.boundaryField()[patchi]
+        );
+    return true;
 }

@@ -41,6 +41,18 @@ namespace functionObjectTools
     //  list. Exact where one rank holds a value and the others zero.
     void sumOverRanks(scalarField& values);
 
+    //- The water's volumetric flux through a boundary patch's faces, out
+    //  of the domain: interFoam's alphaPhi0.<phase> (MULES's flux) where
+    //  the run has it, else phi times the face's alpha; false if the run
+    //  has no phi
+    bool waterFlux
+    (
+        const fvMesh& mesh,
+        const volScalarField& alpha,
+        const label patchi,
+        scalarField& flux
+    );
+
     //- The volume fraction field, or nullptr (said once, through warned)
     const volScalarField* findAlpha
     (

@@ -39,32 +39,24 @@ bool Foam::functionObjects::waterVolume::execute()
 {
     const volScalarField* alpha =
         functionObjectTools::findAlpha(mesh_, *this, alphaName_, warned_);
-    const surfaceScalarField* phi =
-        mesh_.findObject<surfaceScalarField>("phi");
-    if (!alpha || !phi)
+    if (!alpha)
     {
         return true;
     }
-    const surfaceScalarField* alphaPhi =
-        mesh_.findObject<surfaceScalarField>
-        (
-            IOobject::groupName("alphaPhi0", alpha->group())
-        );
     const scalar dt = time_.deltaTValue();
     scalar in = 0;
     scalar out = 0;
+    scalarField flux;
     forAll(mesh_.boundary(), patchi)
     {
         if (mesh_.boundary()[patchi].coupled())
         {
             continue;
         }
-        const scalarField flux
-        (
-            alphaPhi
-          ? alphaPhi->boundaryField()[patchi]
-          : phi->boundaryField()[patchi]*alpha->boundaryField()[patchi]
-        );
+        if (!functionObjectTools::waterFlux(mesh_, *alpha, patchi, flux))
+        {
+            return true;
+        }
         for (const scalar f : flux)
         {
             if (f > 0) out += f; else in -= f;
