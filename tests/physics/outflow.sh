@@ -138,5 +138,6 @@ do
     runChecker "$n ranks" "$testLib/checkSameParticles.py" \
         "$n ranks: particles equal the serial run's" "$one" "$par" $endTime
 done
-sameFiles "3 ranks: sphWaterVolume writes the serial run's file" "$one" \
-    "$par" 1 postProcessing/volume/0/volume.dat
+sameFiles "3 ranks: sphWaterVolume and sphDischarge write the serial run's files" \
+    "$one" "$par" 2 postProcessing/volume/0/volume.dat \
+    postProcessing/discharge/0/discharge.dat
