@@ -24,38 +24,25 @@ namespace Foam
 namespace sphInteraction
 {
 
+//- The last link: XSPH and shifting, summed always (a zero coefficient
+//  switches each off, to the bit), and the pair loop with the whole set
 template<label Dims, class... Terms>
-void withShifting(const sphSystem& s, sphRates& rates, const Terms&... terms)
+void withTransport(const sphSystem& s, sphRates& rates, const Terms&... terms)
 {
-    const shiftingModel& model = s.models.shifting;
-    if (model.active())
-    {
-        typedef pairTerms<Terms..., sphPair::particleShifting> set;
-        fluidRates<set, Dims>
-        (
-            s, set{terms..., model.pairTerm(s.h, s.nDims)}, rates
-        );
-    }
-    else
-    {
-        typedef pairTerms<Terms..., sphPair::noShifting> set;
-        fluidRates<set, Dims>(s, set{terms..., sphPair::noShifting()}, rates);
-    }
-}
-
-
-template<label Dims, class... Terms>
-void withXsph(const sphSystem& s, sphRates& rates, const Terms&... terms)
-{
-    const xsphModel& model = s.models.xsph;
-    if (model.active())
-    {
-        withShifting<Dims>(s, rates, terms..., model.pairTerm());
-    }
-    else
-    {
-        withShifting<Dims>(s, rates, terms..., sphPair::noXsph());
-    }
+    typedef pairTerms
+    <
+        Terms..., sphPair::xsphVelocity, sphPair::particleShifting
+    > set;
+    fluidRates<set, Dims>
+    (
+        s,
+        set
+        {
+            terms..., s.models.xsph.pairTerm(),
+            s.models.shifting.pairTerm(s.h, s.nDims)
+        },
+        rates
+    );
 }
 
 
@@ -65,11 +52,11 @@ void withGradient(const sphSystem& s, sphRates& rates, const Terms&... terms)
     const kernelCorrectionModel& model = s.models.kernelCorrection;
     if (model.active())
     {
-        withXsph<Dims>(s, rates, terms..., model.pairTerm(s.Linv.cdata()));
+        withTransport<Dims>(s, rates, terms..., model.pairTerm(s.Linv.cdata()));
     }
     else
     {
-        withXsph<Dims>(s, rates, terms..., sphPair::plainGradient());
+        withTransport<Dims>(s, rates, terms..., sphPair::plainGradient());
     }
 }
 

@@ -9,8 +9,12 @@ Description
     its model (models/): the kernel, the pressure term (momentumForm), the
     viscosity and the stress (viscosityModel), the density diffusion
     (densityDiffusionModel), the kernel's gradient (kernelCorrectionModel),
-    XSPH (xsphModel) and shifting (shiftingModel). A term that is off is a
-    policy whose members do nothing, so the compiler removes it.
+    XSPH (xsphModel) and shifting (shiftingModel). A term switched off by
+    a choice of member (no diffusion, the plain gradient) is a policy whose
+    members do nothing, so the compiler removes it; a term switched off by
+    a zero coefficient (XSPH, shifting) is summed with it, which gives the
+    bits of the run without it: such a switch is no instantiation, so that
+    an on/off term does not double the build (docs/architecture.md).
 
     Each policy brings its own per-particle state (particle<T>: what it
     reads of particle i, loaded once), its own partial sums (sums<T, L>:

@@ -10,8 +10,10 @@ Description
     XSPH (docs/method.md, section 8): entry `xsphEpsilon eps;` (default
     0.5, 0 switches it off): the particles move with
         dr_i/dt = u_i + eps sum_j 2 m_j/(rho_i + rho_j) W_ij (u_j - u_i)
-    over their fluid neighbours; and the pair loop's XSPH terms
-    (sphPair::noXsph, sphPair::xsphVelocity).
+    over their fluid neighbours; and the pair loop's XSPH term
+    (sphPair::xsphVelocity), always summed: with eps 0 the particles move
+    with their velocity to the bit (u_i + 0 x sum is u_i), so that the
+    switch is not an instantiation of the pair loop.
 
 \*---------------------------------------------------------------------------*/
 
@@ -26,35 +28,9 @@ namespace Foam
 namespace sphPair
 {
 
-//- XSPH off: the particles move with their velocity
-struct noXsph
-{
-    static constexpr bool active = false;
-
-    template<class T, label L>
-    struct sums {};
-
-    template<bool FluidPair, bool threeD, class Kernel, class T, label L>
-    inline void add
-    (
-        sums<T, L>&, const label, const Kernel&, const T, const T, const T,
-        const T, const T, const T, const T
-    ) const
-    {}
-
-    template<class T, label L>
-    inline vector velocity(const sums<T, L>&, const vector& ui) const
-    {
-        return ui;
-    }
-};
-
-
-//- XSPH over the fluid pairs
+//- XSPH over the fluid pairs (epsilon 0: off)
 struct xsphVelocity
 {
-    static constexpr bool active = true;
-
     scalar epsilon;
 
     //- sum_j 2 m_j/(rho_i + rho_j) W_ij v_ji by component
@@ -107,8 +83,6 @@ public:
     :
         epsilon(settings.getScalar("xsphEpsilon", 0.5, 0, 1))
     {}
-
-    bool active() const { return epsilon > 0; }
 
     //- The pair loop's term
     sphPair::xsphVelocity pairTerm() const
