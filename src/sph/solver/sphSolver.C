@@ -417,26 +417,36 @@ void Foam::sphSolver::removeLeavingParticles()
     }
     s.removeFluid(leaving);
 
+    // Past a limit of the case: stop (both counts of every particle there
+    // has been)
     const label total = count_.seeded + count_.created;
-    if (count_.lost > params_.maxLostFraction*total)
+    const auto stopPast = [&]
+    (
+        const label n, const scalar limit, const char* how,
+        const char* entry, const char* hint
+    )
     {
-        FatalErrorInFunction
-            << "At time " << runTime_.timeName() << " " << count_.lost
-            << " of " << total << " fluid particles have left the mesh"
-            << " through its walls, more than maxLostFraction "
-            << params_.maxLostFraction << " (constant/sphProperties)." << nl
-            << "    Check that the walls are of type wall, or reduce CFL."
-            << " Times written so far are complete." << exit(FatalError);
-    }
-    if (count_.out > params_.maxOutFraction*total)
-    {
-        FatalErrorInFunction
-            << "At time " << runTime_.timeName() << " " << count_.out
-            << " of " << total << " fluid particles have gone out through"
-            << " open patches, more than maxOutFraction "
-            << params_.maxOutFraction << " (constant/sphProperties)." << nl
-            << "    Times written so far are complete." << exit(FatalError);
-    }
+        if (n > limit*total)
+        {
+            FatalErrorInFunction
+                << "At time " << runTime_.timeName() << " " << n << " of "
+                << total << " fluid particles have " << how << ", more than "
+                << entry << ' ' << limit << " (constant/sphProperties)." << nl
+                << "    " << hint << "Times written so far are complete."
+                << exit(FatalError);
+        }
+    };
+    stopPast
+    (
+        count_.lost, params_.maxLostFraction,
+        "left the mesh through its walls", "maxLostFraction",
+        "Check that the walls are of type wall, or reduce CFL. "
+    );
+    stopPast
+    (
+        count_.out, params_.maxOutFraction,
+        "gone out through open patches", "maxOutFraction", ""
+    );
 }
 
 
