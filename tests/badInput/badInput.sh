@@ -7,7 +7,7 @@
 # writing its state; a restart after a change of dx or of the mesh stops
 # with the error that says so.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 32
+plan 34
 
 base="$(prepareCase "$tutorials/hydrostaticTank" badInputBase)" || exit 1
 props=constant/sphProperties
@@ -89,11 +89,37 @@ foamDictionary -entry boundaryField/walls/type -set zeroGradient "$c/0/U" \
 expectFailure "bad input: no wall patch" "$c" \
     "No wall patch" "walls" "type wall" "noSlip"
 
-# An open patch that brings water in (sphFoam has no inlets yet), and one
-# whose condition it cannot read: each stops, never a silent wall or sink
-c="$(variant inlet)"
+# An open patch that brings water in: its bad input first (a velocity out
+# of the domain, no water beside it at the start), then, as sphFoam has no
+# inlets yet, the inlet itself; and an open patch whose condition it cannot
+# read. Each stops, never a silent wall or sink. The tank's right wall
+# joins the open patch atmosphere, so that the water stands beside it
+c="$(variant inletOutward)"
+foamDictionary -entry boundaryField/atmosphere -set \
+    "{ type fixedValue; value uniform (0 0.1 0); }" "$c/0/U" > /dev/null
+expectFailure "bad input: an inlet's velocity out of the domain" "$c" \
+    "Open patch atmosphere of 0/U: its fixedValue velocity points out of" \
+    "0.1 m/s"
+c="$(variant inletDry)"
 foamDictionary -entry boundaryField/atmosphere -set \
     "{ type fixedValue; value uniform (0 -0.1 0); }" "$c/0/U" > /dev/null
+expectFailure "bad input: an inlet with no water beside it" "$c" \
+    "Open patch atmosphere of 0/U brings water in (fixedValue) but no cell" \
+    "variableHeightFlowRateInletVelocity"
+c="$(variant inlet)"
+/usr/bin/python3 - "$c/system/blockMeshDict" <<'PYEOF'
+import sys
+path = sys.argv[1]
+text = open(path).read()
+text = text.replace("            (1 2 6 5)\n", "", 1)
+text = text.replace("            (3 7 6 2)\n",
+                    "            (3 7 6 2)\n            (1 2 6 5)\n", 1)
+open(path, "w").write(text)
+PYEOF
+blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
+setFields -case "$c" > "$c/log.setFields" 2>&1
+foamDictionary -entry boundaryField/atmosphere -set \
+    "{ type fixedValue; value uniform (-0.1 0 0); }" "$c/0/U" > /dev/null
 expectFailure "bad input: an inlet" "$c" \
     "Open patch atmosphere has the condition fixedValue on U in 0/U" \
     "cannot yet let water in" "pressureInletOutletVelocity"

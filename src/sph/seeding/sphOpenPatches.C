@@ -7,6 +7,7 @@
 #include "sphOpenPatches.H"
 #include "sphWallPatches.H"
 #include "Time.H"
+#include "volFields.H"
 
 const Foam::wordList Foam::sphOpenPatches::outflowConditions
 ({
@@ -24,7 +25,87 @@ const Foam::wordList Foam::sphOpenPatches::inflowConditions
 });
 
 
-void Foam::sphOpenPatches::check(const polyMesh& mesh, const boolList& wall)
+namespace
+{
+
+//- Stop on an inlet's input sphFoam could never run (velocity out of the
+//  domain, a flow rate through no area, no water at the start): the
+//  errors the inlet will keep
+void checkInlet
+(
+    const Foam::polyPatch& pp,
+    const Foam::dictionary& U,
+    const Foam::fileName& file,
+    const Foam::volScalarField* alpha
+)
+{
+    using namespace Foam;
+    const word type(U.get<word>("type"));
+    const vectorField n(pp.faceNormals());
+    const scalar area = returnReduce(sum(mag(pp.faceAreas())), sumOp<scalar>());
+    if (type == "fixedValue" && U.found("value"))
+    {
+        const vectorField value("value", U, pp.size());
+        scalar outward = -GREAT;
+        forAll(value, facei)
+        {
+            outward = max(outward, value[facei] & n[facei]);
+        }
+        reduce(outward, maxOp<scalar>());
+        if (outward > 0)
+        {
+            FatalIOErrorInFunction(U)
+                << "Open patch " << pp.name() << " of " << file.c_str()
+                << ": its fixedValue velocity points out of the domain (U"
+                << " along the outward normal " << outward << " m/s): an"
+                << " inlet's velocity points into the water it brings"
+                << exit(FatalIOError);
+        }
+    }
+    if
+    (
+        (type == "flowRateInletVelocity" || type.starts_with("variableHeight"))
+     && area <= 0
+    )
+    {
+        FatalIOErrorInFunction(U)
+            << "Open patch " << pp.name() << " of " << file.c_str()
+            << " has a flow rate (" << type << ") and no area: a flow rate"
+            << " needs faces to pass through" << exit(FatalIOError);
+    }
+    // Wetted at the start: the water of its cells (setFields), unless the
+    // condition gives the water's height itself
+    if (alpha && !type.starts_with("variableHeight"))
+    {
+        scalar wet = 0;
+        const labelUList& cells = pp.faceCells();
+        forAll(cells, facei)
+        {
+            wet = max(wet, alpha->primitiveField()[cells[facei]]);
+        }
+        if (returnReduce(wet, maxOp<scalar>()) < 0.5)
+        {
+            FatalErrorInFunction
+                << "Open patch " << pp.name() << " of " << file.c_str()
+                << " brings water in (" << type << ") but no cell beside"
+                << " it holds water at the start (" << alpha->name()
+                << " below 0.5), and its condition prescribes no water"
+                << " height: give its cells water (setFields) or a"
+                << " variableHeightFlowRateInletVelocity"
+                << exit(FatalError);
+        }
+    }
+}
+
+} // End anonymous namespace
+
+
+void Foam::sphOpenPatches::check
+(
+    const polyMesh& mesh,
+    const boolList& wall,
+    const volScalarField* alpha
+)
 {
     fileName file;
     const dictionary U(sphWallPatches::firstConditions(mesh, "U", &file));
@@ -48,12 +129,17 @@ void Foam::sphOpenPatches::check(const polyMesh& mesh, const boolList& wall)
         {
             continue;
         }
+        const bool inflow = inflowConditions.found(type);
+        if (inflow)
+        {
+            checkInlet(pp, *d, file, alpha);
+        }
         FatalErrorInFunction
             << "Open patch " << pp.name() << " has "
             << (d ? "the condition " : "no condition") << type.c_str()
             << " on U in " << file.c_str()
             << (
-                   inflowConditions.found(type)
+                   inflow
                  ? ": water comes in through it, and sphFoam cannot yet let"
                    " water in (inlets are the open-boundary work to come)."
                  : ", which sphFoam cannot read as an outflow or a wall."

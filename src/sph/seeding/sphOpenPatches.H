@@ -27,6 +27,7 @@ SourceFiles
 
 #include "polyMesh.H"
 #include "boolList.H"
+#include "volFieldsFwd.H"
 
 namespace Foam
 {
@@ -39,9 +40,17 @@ extern const wordList outflowConditions;
 //- The U conditions that bring water in
 extern const wordList inflowConditions;
 
-//- Check every open patch (wall: sphWallPatches::select); stops on an
-//  inlet or a condition sphFoam cannot read
-void check(const polyMesh& mesh, const boolList& wall);
+//- Check every open patch (wall: sphWallPatches::select; alpha: the
+//  water at the start, or nullptr); stops on an inlet (first on an
+//  inlet's bad input: a velocity out of the domain, a flow rate through no
+//  area, no water beside it at the start and no height prescribed) or a
+//  condition sphFoam cannot read
+void check
+(
+    const polyMesh& mesh,
+    const boolList& wall,
+    const volScalarField* alpha
+);
 
 } // End namespace sphOpenPatches
 } // End namespace Foam

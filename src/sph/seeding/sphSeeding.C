@@ -971,7 +971,7 @@ Foam::sphSeeding::sphSeeding
         *this, mesh, search, dict, dx, nLayers, alpha, drawnBack
     );
     stages.checkWallPatches();
-    sphOpenPatches::check(mesh, wallPatches);
+    sphOpenPatches::check(mesh, wallPatches, alpha);
     stages.findMargin();
     stages.sizeLattice();
     stages.locateLattice();
