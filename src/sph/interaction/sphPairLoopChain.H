@@ -24,25 +24,36 @@ namespace Foam
 namespace sphInteraction
 {
 
-//- The last link: XSPH and shifting, summed always (a zero coefficient
-//  switches each off, to the bit), and the pair loop with the whole set
+//- The last link: shifting (a slot: its sums would cost a run without it
+//  about 15 %), with XSPH summed always (xsphEpsilon 0 switches it off, to
+//  the bit, at no measurable cost), and the pair loop with the whole set
 template<label Dims, class... Terms>
 void withTransport(const sphSystem& s, sphRates& rates, const Terms&... terms)
 {
-    typedef pairTerms
-    <
-        Terms..., sphPair::xsphVelocity, sphPair::particleShifting
-    > set;
-    fluidRates<set, Dims>
-    (
-        s,
-        set
-        {
-            terms..., s.models.xsph.pairTerm(),
-            s.models.shifting.pairTerm(s.h, s.nDims)
-        },
-        rates
-    );
+    const sphPair::xsphVelocity xsph(s.models.xsph.pairTerm());
+    const shiftingModel& model = s.models.shifting;
+    if (model.active())
+    {
+        typedef pairTerms
+        <
+            Terms..., sphPair::xsphVelocity, sphPair::particleShifting
+        > set;
+        fluidRates<set, Dims>
+        (
+            s, set{terms..., xsph, model.pairTerm(s.h, s.nDims)}, rates
+        );
+    }
+    else
+    {
+        typedef pairTerms
+        <
+            Terms..., sphPair::xsphVelocity, sphPair::noShifting
+        > set;
+        fluidRates<set, Dims>
+        (
+            s, set{terms..., xsph, sphPair::noShifting()}, rates
+        );
+    }
 }
 
 

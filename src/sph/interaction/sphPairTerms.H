@@ -10,11 +10,12 @@ Description
     viscosity and the stress (viscosityModel), the density diffusion
     (densityDiffusionModel), the kernel's gradient (kernelCorrectionModel),
     XSPH (xsphModel) and shifting (shiftingModel). A term switched off by
-    a choice of member (no diffusion, the plain gradient) is a policy whose
+    a choice of member (no diffusion, the plain gradient, no shifting) is a policy whose
     members do nothing, so the compiler removes it; a term switched off by
-    a zero coefficient (XSPH, shifting) is summed with it, which gives the
-    bits of the run without it: such a switch is no instantiation, so that
-    an on/off term does not double the build (docs/architecture.md).
+    a zero coefficient (XSPH) is summed with it, which gives the bits of the
+    run without it: such a switch is no instantiation, so that an on/off
+    term does not double the build (docs/architecture.md; shifting, whose
+    sums would cost a run without it about 15 %, stays a choice).
 
     Each policy brings its own per-particle state (particle<T>: what it
     reads of particle i, loaded once), its own partial sums (sums<T, L>:

@@ -9,15 +9,12 @@ Class
 Description
     Particle shifting (docs/method.md, section 8a): entries
     `shiftingCoefficient A;` (default 2, DualSPHysics' ShiftCoef -2; 0
-    switches it off, as in the source paper's scheme) and
-    `shiftingSurfaceRatio f;` (a particle whose div r is below f times the
-    number of dimensions is at the free surface and is not shifted),
-    `shiftingNearWalls on | off;` (off: a fluid particle with a boundary
-    particle within its support is not shifted, as DualSPHysics' ShiftMode
-    1; default on); and the pair loop's shifting term
-    (sphPair::particleShifting), always summed: with A = 0 the shift is
-    zero and the particles move as without it, to the bit, so that the
-    switch is not an instantiation of the pair loop.
+    switches it off, as in the source paper's scheme) and `shiftingSurfaceRatio f;` (a particle
+    whose div r is below f times the number of dimensions is at the free
+    surface and is not shifted), `shiftingNearWalls on | off;` (off: a
+    fluid particle with a boundary particle within its support is not
+    shifted, as DualSPHysics' ShiftMode 1; default on); and the pair loop's
+    shifting terms (sphPair::noShifting, sphPair::particleShifting).
 
 SourceFiles
     shiftingModel.C
@@ -36,6 +33,28 @@ namespace Foam
 namespace sphPair
 {
 
+//- Shifting off: no sums, the position rate left as it is
+struct noShifting
+{
+    static constexpr bool active = false;
+
+    template<class T, label L>
+    struct sums {};
+
+    template<bool FluidPair, bool threeD, class T, label L>
+    inline void add
+    (
+        sums<T, L>&, const label, const T, const T, const T, const T,
+        const T, const T, const T
+    ) const
+    {}
+
+    template<class T, label L>
+    inline void correct(const sums<T, L>&, const vector&, vector&) const
+    {}
+};
+
+
 //- Away from higher concentration, A h |u_i| grad C per unit time (Lind
 //  et al. 2012 with Skillen et al. 2013's D), from the uncorrected kernel
 //  gradient over fluid and boundary neighbours; none where div r is below
@@ -44,6 +63,8 @@ namespace sphPair
 //  wall
 struct particleShifting
 {
+    static constexpr bool active = true;
+
     //- A h
     scalar factor;
     //- shiftingSurfaceRatio times the number of dimensions
@@ -109,6 +130,8 @@ public:
     bool nearWalls;
 
     explicit shiftingModel(const sphSettings& settings);
+
+    bool active() const { return coefficient > 0; }
 
     //- The pair loop's term, for smoothing length h in nDims dimensions
     sphPair::particleShifting pairTerm(const scalar h, const label nDims)
