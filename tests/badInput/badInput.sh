@@ -90,9 +90,9 @@ expectFailure "bad input: no wall patch" "$c" \
     "No wall patch" "walls" "type wall" "noSlip"
 
 # An open patch that brings water in: its bad input first (a velocity out
-# of the domain, no water beside it at the start), then, as sphFoam has no
-# inlets yet, the inlet itself; and an open patch whose condition it cannot
-# read. Each stops, never a silent wall or sink. The tank's right wall
+# of the domain, no water beside it at the start), then an inlet whose
+# condition sphFoam cannot yet run (only a planar patch with a fixedValue
+# uniform velocity); and an open patch whose condition it cannot read. Each stops, never a silent wall or sink. The tank's right wall
 # joins the open patch atmosphere, so that the water stands beside it
 c="$(variant inletOutward)"
 foamDictionary -entry boundaryField/atmosphere -set \
@@ -119,10 +119,12 @@ PYEOF
 blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
 setFields -case "$c" > "$c/log.setFields" 2>&1
 foamDictionary -entry boundaryField/atmosphere -set \
-    "{ type fixedValue; value uniform (-0.1 0 0); }" "$c/0/U" > /dev/null
-expectFailure "bad input: an inlet" "$c" \
-    "Open patch atmosphere has the condition fixedValue on U in 0/U" \
-    "cannot yet let water in" "pressureInletOutletVelocity"
+    "{ type flowRateInletVelocity; volumetricFlowRate constant 0.001; value uniform (0 0 0); }" \
+    "$c/0/U" > /dev/null
+expectFailure "bad input: an inlet sphFoam cannot yet run" "$c" \
+    "Open patch atmosphere has the condition flowRateInletVelocity on U" \
+    "only through a planar patch with a fixedValue uniform velocity" \
+    "pressureInletOutletVelocity"
 c="$(variant unreadOpenPatch)"
 foamDictionary -entry boundaryField/atmosphere/type -set mappedField \
     "$c/0/U" > /dev/null

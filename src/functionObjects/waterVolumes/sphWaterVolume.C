@@ -40,9 +40,19 @@ bool Foam::functionObjects::sphWaterVolume::measure(balance& b)
     const sphParticles& F = s->fluid;
     const sphParticleCount& count = sphSampling::count(mesh_);
     const scalar d = sphSampling::depth(mesh_);
-    const scalarField V(F.m/F.rho);
+    // The water in the domain: an inlet's buffer particles are not yet
+    scalarField V(F.m/F.rho);
+    scalarField m(F.m);
+    forAll(F.patch, i)
+    {
+        if (F.patch[i] >= 0)
+        {
+            V[i] = 0;
+            m[i] = 0;
+        }
+    }
     b.volume = d*sphSampling::sumByCell(s->fluidCells, F, V);
-    b.mass = d*sphSampling::sumByCell(s->fluidCells, F, F.m);
+    b.mass = d*sphSampling::sumByCell(s->fluidCells, F, m);
     b.in = d*count.massCreated;
     b.out = d*count.massOut;
     b.lost = d*count.massLost;

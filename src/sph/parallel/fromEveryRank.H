@@ -4,7 +4,7 @@
   SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
 -------------------------------------------------------------------------------
 Functions
-    Foam::perRank, Foam::fromEveryRank
+    Foam::perRank, Foam::fromEveryRank, Foam::sumInIdOrder
 
 Description
     What every rank has, on every rank: perRank gives each rank's value by
@@ -21,6 +21,8 @@ Description
 #include "List.H"
 #include "ListListOps.H"
 #include "Pstream.H"
+#include "Tuple2.H"
+#include "scalar.H"
 
 namespace Foam
 {
@@ -43,6 +45,29 @@ List<T> fromEveryRank(const UList<T>& mine)
     (
         perRank(List<T>(mine)), accessOp<List<T>>()
     );
+}
+
+//- The sum of values (one per id, each id on one rank) in the order of
+//  their ids over all ranks: the same bits on any number of ranks
+inline scalar sumInIdOrder
+(
+    const labelUList& ids,
+    const UList<scalar>& values
+)
+{
+    List<Tuple2<label, scalar>> mine(ids.size());
+    forAll(ids, k)
+    {
+        mine[k] = Tuple2<label, scalar>(ids[k], values[k]);
+    }
+    List<Tuple2<label, scalar>> all(fromEveryRank(mine));
+    Foam::sort(all);
+    scalar sum = 0;
+    for (const Tuple2<label, scalar>& x : all)
+    {
+        sum += x.second();
+    }
+    return sum;
 }
 
 } // End namespace Foam

@@ -157,7 +157,6 @@ void receive
         );
         for (label k = 0; k < nt; ++k)
         {
-            s.patch[i + k] = -1;
             s.halo[i + k] = halo;
         }
         i += nt;

@@ -42,7 +42,9 @@ public:
         scalarField m;
         labelList id;
 
-        //- Boundary particles: the wall patch they stand behind
+        //- Boundary particles: the wall patch they stand behind. Fluid
+        //  particles: the inlet patch whose buffer holds them (-1: in the
+        //  domain)
         labelList patch;
 
         //- 1 for a copy of a particle another rank owns (a halo particle
@@ -122,7 +124,7 @@ public:
             visit(fieldInfo{"mass", state | shown}, sets.m...);
             // (written and read as the cloud particles' own origId)
             visit(fieldInfo{"origId", sized | travels}, sets.id...);
-            visit(fieldInfo{"patch", sized, true, -1}, sets.patch...);
+            visit(fieldInfo{"patch", state, true, -1}, sets.patch...);
             visit(fieldInfo{"halo", sized, true, 0}, sets.halo...);
             visit(fieldInfo{"wallPoint", 0}, sets.wallPoint...);
             visit(fieldInfo{"r0", 0}, sets.r0...);

@@ -8,6 +8,7 @@
 #include "sphWallPatches.H"
 #include "Time.H"
 #include "volFields.H"
+#include "sphInflow.H"
 
 const Foam::wordList Foam::sphOpenPatches::outflowConditions
 ({
@@ -97,22 +98,103 @@ void checkInlet
     }
 }
 
+//- A planar patch with a fixedValue uniform velocity: an inlet
+bool fixedInlet
+(
+    const Foam::polyPatch& pp,
+    const Foam::dictionary& U,
+    const Foam::scalar depth,
+    Foam::sphInlet& inlet
+)
+{
+    using namespace Foam;
+    if (U.get<word>("type") != "fixedValue" || !U.found("value"))
+    {
+        return false;
+    }
+    // Uniform on every rank that holds faces of the patch (a processor
+    // folder's U lists no value where its rank holds none)
+    bool uniform = true;
+    vector value(vector::uniform(-VGREAT));
+    if (pp.size())
+    {
+        ITstream& is = U.lookup("value");
+        uniform = (word(is) == "uniform");
+        if (uniform)
+        {
+            value = vector(is);
+        }
+    }
+    reduce(uniform, andOp<bool>());
+    reduce(value, maxOp<vector>());
+    if (!uniform)
+    {
+        return false;
+    }
+    // The plane through the face with the lowest centre (by x, then y,
+    // then z, over every rank's faces): the same bits however the mesh is
+    // decomposed
+    typedef FixedList<scalar, 6> faceKey;
+    struct lowestOp
+    {
+        faceKey operator()(const faceKey& a, const faceKey& b) const
+        {
+            return b < a ? b : a;
+        }
+    };
+    faceKey lowest(VGREAT);
+    forAll(pp, facei)
+    {
+        const point& c = pp.faceCentres()[facei];
+        const vector n(normalised(pp.faceAreas()[facei]));
+        const faceKey key({c.x(), c.y(), c.z(), n.x(), n.y(), n.z()});
+        lowest = lowestOp()(lowest, key);
+    }
+    reduce(lowest, lowestOp());
+    const point centre(lowest[0], lowest[1], lowest[2]);
+    const vector n(lowest[3], lowest[4], lowest[5]);
+    // Planar: every face's centre on the plane and its normal along it
+    scalar worst = 1;
+    scalar off = 0;
+    forAll(pp, facei)
+    {
+        const vector nf(normalised(pp.faceAreas()[facei]));
+        worst = min(worst, nf & n);
+        off = max(off, mag((pp.faceCentres()[facei] - centre) & n));
+    }
+    reduce(worst, minOp<scalar>());
+    reduce(off, maxOp<scalar>());
+    if (worst < 1 - 1e-6 || off > 1e-6*depth)
+    {
+        return false;
+    }
+    inlet.patch = pp.index();
+    inlet.name = pp.name();
+    inlet.U = value;
+    inlet.origin = centre;
+    inlet.normal = -n;
+    inlet.depth = depth;
+    return true;
+}
+
 } // End anonymous namespace
 
 
-void Foam::sphOpenPatches::check
+Foam::List<Foam::sphInlet> Foam::sphOpenPatches::check
 (
     const polyMesh& mesh,
     const boolList& wall,
-    const volScalarField* alpha
+    const volScalarField* alpha,
+    const scalar depth
 )
 {
+    DynamicList<sphInlet> inlets;
     fileName file;
     const dictionary U(sphWallPatches::firstConditions(mesh, "U", &file));
     if (U.empty())
     {
         // A case without U: every open patch lets the water out
-        return;
+        return List<sphInlet>();
     }
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
@@ -133,6 +215,12 @@ void Foam::sphOpenPatches::check
         if (inflow)
         {
             checkInlet(pp, *d, file, alpha);
+            sphInlet inlet;
+            if (fixedInlet(pp, *d, depth, inlet))
+            {
+                inlets.append(inlet);
+                continue;
+            }
         }
         FatalErrorInFunction
             << "Open patch " << pp.name() << " has "
@@ -140,8 +228,9 @@ void Foam::sphOpenPatches::check
             << " on U in " << file.c_str()
             << (
                    inflow
-                 ? ": water comes in through it, and sphFoam cannot yet let"
-                   " water in (inlets are the open-boundary work to come)."
+                 ? ": water comes in through it, and sphFoam lets water in"
+                   " only through a planar patch with a fixedValue uniform"
+                   " velocity (the other inlets are work to come)."
                  : ", which sphFoam cannot read as an outflow or a wall."
                )
             << nl << "    An open patch lets the water out; its U condition"
@@ -149,4 +238,5 @@ void Foam::sphOpenPatches::check
             << " or a patch with one of " << sphWallPatches::wallConditions
             << " or fixedValue uniform (0 0 0)" << exit(FatalError);
     }
+    return List<sphInlet>(std::move(inlets));
 }

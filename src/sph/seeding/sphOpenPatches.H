@@ -11,11 +11,12 @@ Description
     sphWallPatches) as sphFoam reads them from the U conditions of the
     case's first time folder: water leaves through them freely (the
     particles that cross them go out of the domain), which is what
-    interFoam's outflow conditions mean (outflowConditions). A condition
-    that brings water in (an inlet: a velocity into the domain, a flow
-    rate, a wave maker's waveVelocity) or that sphFoam cannot read stops the
-    run with an error naming the patch, the file and the condition, so that
-    an inlet is never silently a sink.
+    interFoam's outflow conditions mean (outflowConditions). A planar patch
+    with a fixedValue uniform velocity into the domain and water beside it
+    at the start is an inlet (sphInflow). Any other condition that brings
+    water in (a flow rate, a wave maker's waveVelocity, ...) or that sphFoam
+    cannot read stops the run with an error naming the patch, the file and
+    the condition, so that an inlet is never silently a sink.
 
 SourceFiles
     sphOpenPatches.C
@@ -28,6 +29,7 @@ SourceFiles
 #include "polyMesh.H"
 #include "boolList.H"
 #include "volFieldsFwd.H"
+#include "sphInflow.H"
 
 namespace Foam
 {
@@ -45,11 +47,14 @@ extern const wordList inflowConditions;
 //  inlet's bad input: a velocity out of the domain, a flow rate through no
 //  area, no water beside it at the start and no height prescribed) or a
 //  condition sphFoam cannot read
-void check
+//  The inlets it reads (planar, a fixedValue uniform velocity into the
+//  domain, water beside them), each with a buffer depth deep
+List<sphInlet> check
 (
     const polyMesh& mesh,
     const boolList& wall,
-    const volScalarField* alpha
+    const volScalarField* alpha,
+    const scalar depth
 );
 
 } // End namespace sphOpenPatches

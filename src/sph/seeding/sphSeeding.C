@@ -13,6 +13,7 @@
 #include "indexedOctree.H"
 #include "sphWallPatches.H"
 #include "sphOpenPatches.H"
+#include "fromEveryRank.H"
 #include "emptyPolyPatch.H"
 #include "IFstream.H"
 
@@ -971,7 +972,7 @@ Foam::sphSeeding::sphSeeding
         *this, mesh, search, dict, dx, nLayers, alpha, drawnBack
     );
     stages.checkWallPatches();
-    sphOpenPatches::check(mesh, wallPatches, alpha);
+    inlets = sphOpenPatches::check(mesh, wallPatches, alpha, nLayers*dx);
     stages.findMargin();
     stages.sizeLattice();
     stages.locateLattice();
@@ -982,6 +983,83 @@ Foam::sphSeeding::sphSeeding
     stages.takeNearerSurfaces();
     stages.placeBoundary();
     stages.seedWater();
+    if (alpha)
+    {
+        seedBuffers(mesh, *alpha);
+    }
+}
+
+
+void Foam::sphSeeding::seedBuffers
+(
+    const fvMesh& mesh,
+    const volScalarField& alpha
+)
+{
+    // Behind each inlet, within its depth, the lattice points whose foot on
+    // the patch lies on a face with water in its cell: on the master (the
+    // first exchange hands them to their owners)
+    DynamicList<point> points;
+    DynamicList<label> ids;
+    DynamicList<label> patches;
+    for (const sphInlet& inlet : inlets)
+    {
+        const polyPatch& pp = mesh.boundaryMesh()[inlet.patch];
+        DynamicList<pointField> mine;
+        forAll(pp, facei)
+        {
+            if (alpha[pp.faceCells()[facei]] > 0.5)
+            {
+                mine.append(pp[facei].points(mesh.points()));
+            }
+        }
+        const List<pointField> wet(fromEveryRank(mine));
+        if (!Pstream::master())
+        {
+            continue;
+        }
+        const scalar tol = 1e-9*dx_;
+        for (label idx = 0; idx < mask.size(); ++idx)
+        {
+            const point c = mask.centre(idx);
+            const scalar d = inlet.distance(c);
+            if (!(d < 0 && d > -inlet.depth))
+            {
+                continue;
+            }
+            const point foot = c - d*inlet.normal;
+            bool onWetFace = false;
+            for (const pointField& f : wet)
+            {
+                // Inside the (convex) face: left of every edge about its
+                // outward normal (OpenFOAM's order of a face's points)
+                bool inside = true;
+                forAll(f, k)
+                {
+                    const vector edge = f[f.fcIndex(k)] - f[k];
+                    if (((edge ^ (foot - f[k])) & inlet.normal) > tol*mag(edge))
+                    {
+                        inside = false;
+                        break;
+                    }
+                }
+                if (inside)
+                {
+                    onWetFace = true;
+                    break;
+                }
+            }
+            if (onWetFace)
+            {
+                points.append(c);
+                ids.append(idx);
+                patches.append(inlet.patch);
+            }
+        }
+    }
+    bufferPoints.transfer(points);
+    bufferIds.transfer(ids);
+    bufferPatches.transfer(patches);
 }
 
 

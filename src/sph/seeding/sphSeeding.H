@@ -30,6 +30,7 @@ SourceFiles
 #include "volFields.H"
 #include "meshSearch.H"
 #include "sphDomainMask.H"
+#include "sphInflow.H"
 #include "Map.H"
 
 namespace Foam
@@ -66,6 +67,13 @@ public:
 
         //- Which patches are walls (sphWallPatches)
         boolList wallPatches;
+
+        //- The inlets (sphOpenPatches), and the points of their buffers
+        //  (on the master), their ids and inlet patches
+        List<sphInlet> inlets;
+        pointField bufferPoints;
+        labelList bufferIds;
+        labelList bufferPatches;
 
         //- Wall patch of each boundary point (its nearest wall face's)
         labelList boundaryPatches;
@@ -116,6 +124,10 @@ public:
 private:
 
         scalar dx_;
+
+        //- The inlets' buffer points, from the water beside each at the
+        //  start
+        void seedBuffers(const fvMesh& mesh, const volScalarField& alpha);
 };
 
 } // End namespace Foam

@@ -10,7 +10,6 @@
 #include "uniformDimensionedFields.H"
 #include "cpuTime.H"
 #include "fromEveryRank.H"
-#include "Tuple2.H"
 
 Foam::label Foam::sphSolver::nParticles(const sphParticles& particles)
 {
@@ -254,6 +253,10 @@ void Foam::sphSolver::makeSystem
             &anchor
         )
     );
+    if (inflow_)
+    {
+        system_->inflow = inflow_.get();
+    }
     sphStep::start(system_());
 
     registration_.reset(new sphSystemObject(mesh_, system_(), count_));
@@ -323,27 +326,58 @@ Foam::scalar Foam::sphSolver::chooseDeltaT(scalar& target) const
 namespace
 {
 
-//- The sum of the particles' masses in the order of their ids, over all
-//  ranks: the same bits on any number of ranks and threads
+//- The masses of particles which of P, summed in the order of their ids
 Foam::scalar massById(const Foam::sphParticles& P, const Foam::labelUList& which)
 {
-    using namespace Foam;
-    List<Tuple2<label, scalar>> mine(which.size());
-    forAll(which, k)
-    {
-        mine[k] = Tuple2<label, scalar>(P.id[which[k]], P.m[which[k]]);
-    }
-    List<Tuple2<label, scalar>> all(fromEveryRank(mine));
-    Foam::sort(all);
-    scalar sum = 0;
-    for (const Tuple2<label, scalar>& x : all)
-    {
-        sum += x.second();
-    }
-    return sum;
+    return Foam::sumInIdOrder
+    (
+        Foam::labelList(Foam::UIndirectList<Foam::label>(P.id, which)),
+        Foam::scalarField(Foam::UIndirectList<Foam::scalar>(P.m, which))
+    );
 }
 
 } // End anonymous namespace
+
+
+void Foam::sphSolver::admitInflow()
+{
+    if (!inflow_)
+    {
+        return;
+    }
+    scalar mass = 0;
+    const label n = inflow_->admit(system_->fluid, mass);
+    count_.created += n;
+    count_.massCreated += mass;
+}
+
+
+void Foam::sphSolver::setUpInflow(const dictionary* state)
+{
+    const List<sphInlet>& inlets = seeding_->inlets;
+    if (inlets.empty())
+    {
+        return;
+    }
+    inflow_.reset(new sphInflow(inlets, mesh_.boundaryMesh().size()));
+    if (state)
+    {
+        inflow_->nextId = state->get<label>("nextId");
+        return;
+    }
+    // After every id the seeding gave
+    label largest = max(max(seeding_->fluidIds), max(seeding_->boundaryIds));
+    if (seeding_->bufferIds.size())
+    {
+        largest = max(largest, max(seeding_->bufferIds));
+    }
+    inflow_->nextId = returnReduce(largest, maxOp<label>()) + 1;
+    for (const sphInlet& inlet : inlets)
+    {
+        Info<< "Inlet " << inlet.name << ": velocity " << inlet.U
+            << ", buffer " << inlet.depth << " m deep" << endl;
+    }
+}
 
 
 void Foam::sphSolver::removeLeavingParticles()
@@ -363,8 +397,9 @@ void Foam::sphSolver::removeLeavingParticles()
     for (label i = 0; i < n; ++i)
     {
         // A halo particle is its owner's to count; the exchange drops it
+        // (a particle of an inlet's buffer is behind the patch by design)
         where[i] =
-            s.fluid.halo[i]
+            s.fluid.halo[i] || s.fluid.patch[i] >= 0
           ? sphDomainMask::INSIDE
           : domainState(s.fluid.r[i], frames);
     }
@@ -548,6 +583,7 @@ void Foam::sphSolver::run(const label maxSteps)
         ++stepsThisRun_;
         checkStep(bad);
 
+        admitInflow();
         removeLeavingParticles();
 
         // Sorted and with its pressures: the state function objects and

@@ -39,6 +39,7 @@ SourceFiles
 #include "sphSystemObject.H"
 #include "sphOutputFormats.H"
 #include "sphParticleCount.H"
+#include "sphInflow.H"
 
 namespace Foam
 {
@@ -63,6 +64,8 @@ class sphSolver
         //- How far each displaced wall patch goes back, as seeded (by
         //  patch index; written by name in the state for a restart)
         Map<scalar> drawnBack_;
+        //- The inlets (null without)
+        autoPtr<sphInflow> inflow_;
         autoPtr<sphSystem> system_;
         autoPtr<sphSystemObject> registration_;
         meshSearch search_;
@@ -183,6 +186,14 @@ class sphSolver
         //  out through an open patch, or lost through a wall (which stops
         //  the run past maxLostFraction)
         void removeLeavingParticles();
+
+        //- The inlets' buffer particles that crossed into the domain join
+        //  the fluid (counted as created)
+        void admitInflow();
+
+        //- The inlets of the seeding, their next id from the largest id
+        //  seeded (seeding) or from the state (a restart)
+        void setUpInflow(const dictionary* state);
         //- Stop, on every rank, if any rank's step made a particle bad
         void checkStep(const label bad) const;
 

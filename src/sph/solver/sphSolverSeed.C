@@ -289,6 +289,25 @@ void Foam::sphSolver::seed
     }
     setInitialVelocity(fluid);
 
+    // The inlets' buffers, at the inlet's velocity
+    setUpInflow(nullptr);
+    const label nFluid = fluid.size();
+    fluid.setSize(nFluid + S.bufferPoints.size());
+    forAll(S.bufferPoints, k)
+    {
+        const label i = nFluid + k;
+        fluid.r[i] = S.bufferPoints[k];
+        fluid.u[i] = inflow_->inletOf(S.bufferPatches[k])->U;
+        fluid.uPrev[i] = fluid.u[i];
+        fluid.rho[i] = hydrostatic(fluid.r[i]);
+        fluid.rhoPrev[i] = fluid.rho[i];
+        fluid.m[i] = mass;
+        fluid.id[i] = S.bufferIds[k];
+        fluid.patch[i] = S.bufferPatches[k];
+        fluid.halo[i] = 0;
+    }
+    count_.buffer = returnReduce(S.bufferPoints.size(), sumOp<label>());
+
     // Boundary particles under water start hydrostatic; dry ones (no fluid
     // particle within the kernel support) at rho0, so that a wall or a dry
     // bed the water runs onto does not push with a pressure of its own
@@ -309,9 +328,11 @@ void Foam::sphSolver::seed
     }
     boundary.wallPoint = S.boundaryWallPoints;
 
-    count_.seeded = returnReduce(fluid.size(), sumOp<label>());
+    count_.seeded = returnReduce(fluid.size(), sumOp<label>()) - count_.buffer;
 
-    const scalar latticeMass = returnReduce(sum(fluid.m), sumOp<scalar>());
+    // (the inlets' buffers are not yet in the domain)
+    const scalar latticeMass =
+        returnReduce(sum(SubField<scalar>(fluid.m, nFluid)), sumOp<scalar>());
     const scalar waterMass = rho0*S.waterVolume;
     Info<< "Seeding from " << params_.alphaField << " (time "
         << runTime_.timeName() << "):" << nl

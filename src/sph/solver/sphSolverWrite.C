@@ -55,6 +55,10 @@ void Foam::sphSolver::write()
     state.add("c0", s.eos.c0());
     state.add("particleMass", s.boundary.m.empty() ? 0 : s.boundary.m[0]);
     count_.write(state);
+    if (inflow_)
+    {
+        state.add("nextId", inflow_->nextId);
+    }
     state.add("nBoundary", nParticles(s.boundary));
     if (wallMotion_)
     {

@@ -6,6 +6,7 @@
 
 #include "sphStep.H"
 #include "sphWallMotion.H"
+#include "sphInflow.H"
 #include "sphDecomposition.H"
 #include "sphInteraction.H"
 #include "sphDensityFilters.H"
@@ -136,6 +137,10 @@ void Foam::sphStep::computeRates(const sphSystem& s, sphRates& rates)
 {
     rates.setSize(s.fluid.size(), s.boundary.size());
     sphInteraction::computeRates(s, rates);
+    if (s.inflow)
+    {
+        s.inflow->impose(s.fluid, rates);
+    }
 }
 
 

@@ -34,6 +34,8 @@ public:
     label created = 0;
     label lost = 0;
     label out = 0;
+    //- The inlets' buffer particles (in the cloud, not in the domain)
+    label buffer = 0;
 
     scalar massCreated = 0;
     scalar massLost = 0;
@@ -42,7 +44,7 @@ public:
     //- The fluid particles there are now
     label expected() const
     {
-        return seeded + created - lost - out;
+        return seeded + created - lost - out + buffer;
     }
 
     //- Into the run's state
@@ -52,6 +54,7 @@ public:
         state.add("nCreated", created);
         state.add("nLost", lost);
         state.add("nOut", out);
+        state.add("nBuffer", buffer);
         state.add("massCreated", massCreated);
         state.add("massLost", massLost);
         state.add("massOut", massOut);
@@ -65,6 +68,7 @@ public:
         created = state.getOrDefault<label>("nCreated", 0);
         lost = state.get<label>("nLost");
         out = state.getOrDefault<label>("nOut", 0);
+        buffer = state.getOrDefault<label>("nBuffer", 0);
         massCreated = state.getOrDefault<scalar>("massCreated", 0);
         massLost = state.getOrDefault<scalar>("massLost", 0);
         massOut = state.getOrDefault<scalar>("massOut", 0);
@@ -77,6 +81,7 @@ public:
         if (created) s += ", " + Foam::name(created) + " created";
         s += ", " + Foam::name(lost) + " lost";
         if (out) s += ", " + Foam::name(out) + " gone out";
+        if (buffer) s += ", " + Foam::name(buffer) + " in inlet buffers";
         return s;
     }
 };

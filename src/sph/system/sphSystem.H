@@ -38,6 +38,7 @@ namespace Foam
 {
 
 class sphWallMotion;
+class sphInflow;
 class sphDecomposition;
 
 class sphSystem
@@ -87,6 +88,9 @@ public:
         //- The walls' motion (null where they stand still), the time the
         //  walls are placed at and their largest speed there
         sphWallMotion* wallMotion;
+        //- The inlets (or nullptr), set by the run after construction:
+        //  their buffer particles' rates follow the inlet's velocity
+        const sphInflow* inflow = nullptr;
         scalar wallTime;
         scalar wallSpeed;
 
