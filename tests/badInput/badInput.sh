@@ -107,15 +107,7 @@ expectFailure "bad input: an inlet with no water beside it" "$c" \
     "Open patch atmosphere of 0/U brings water in (fixedValue) but no cell" \
     "variableHeightFlowRateInletVelocity"
 c="$(variant inlet)"
-/usr/bin/python3 - "$c/system/blockMeshDict" <<'PYEOF'
-import sys
-path = sys.argv[1]
-text = open(path).read()
-text = text.replace("            (1 2 6 5)\n", "", 1)
-text = text.replace("            (3 7 6 2)\n",
-                    "            (3 7 6 2)\n            (1 2 6 5)\n", 1)
-open(path, "w").write(text)
-PYEOF
+openRightWall "$c"
 blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
 setFields -case "$c" > "$c/log.setFields" 2>&1
 foamDictionary -entry boundaryField/atmosphere -set \

@@ -87,23 +87,4 @@ awk -v U=$U -v h=$h '!/^#/ { t = $1; m = $4 } END {
         (ok ? "PASS" : "FAIL"), t, m, want }' "$vol" \
     | sed 's/^FAIL \(.*\)/FAIL the inlet brings rho U h: \1/'
 
-two="$(makeCase threads2 $endTime)" || exit 1
-OMP_NUM_THREADS=2 check "2-thread inflow run" runSolver "$two"
-sameResults "inflow: 1 and 2 threads give identical files" "$one" "$two" $endTime
-
-restart="$(makeCase restart $halfTime)" || exit 1
-OMP_NUM_THREADS=2 runSolver "$restart"
-setEntry "$restart" system/controlDict startFrom latestTime
-setEntry "$restart" system/controlDict endTime $endTime
-OMP_NUM_THREADS=2 check "restarted inflow run" runSolver "$restart"
-sameResults "inflow: restart equals an uninterrupted run bit for bit" \
-    "$one" "$restart" $endTime
-
-for n in 2 3
-do
-    par="$(makeCase ranks$n $endTime)" || exit 1
-    decompose "$par" simple $n
-    OMP_NUM_THREADS=1 runParallel "$par" $n
-    runChecker "$n ranks" "$testLib/checkSameParticles.py" \
-        "inflow: $n ranks' particles equal the serial run's" "$one" "$par" $endTime
-done
+sameBitsEverywhere "inflow: " "$one" makeCase $endTime $halfTime

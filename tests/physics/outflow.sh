@@ -28,15 +28,7 @@ base="$testRunDir/outflowBase"
 rm -rf "$base"
 cp -r "$tutorials/hydrostaticTank" "$base"
 (cd "$base" && rm -rf 0 && cp -r 0.orig 0)
-/usr/bin/python3 - "$base/system/blockMeshDict" <<'PYEOF'
-import sys
-path = sys.argv[1]
-text = open(path).read()
-text = text.replace("            (1 2 6 5)\n", "", 1)
-text = text.replace("            (3 7 6 2)\n",
-                    "            (3 7 6 2)\n            (1 2 6 5)\n", 1)
-open(path, "w").write(text)
-PYEOF
+openRightWall "$base"
 blockMesh -case "$base" > "$base/log.blockMesh" 2>&1
 setFields -case "$base" > "$base/log.setFields" 2>&1
 setEntry "$base" system/controlDict writeInterval $halfTime
@@ -116,28 +108,9 @@ expectFailure "maxOutFraction 0.05 stops the run" "$stops" \
     "fluid particles have gone out through open patches" \
     "maxOutFraction 0.05"
 
-two="$(makeCase threads2 $endTime)" || exit 1
-OMP_NUM_THREADS=2 check "2-thread run" runSolver "$two"
-sameResults "1 and 2 threads give identical files" "$one" "$two" $endTime
-
-# Restarted half-way: the count and the balance go on from the state
-restart="$(makeCase restart $halfTime)" || exit 1
-OMP_NUM_THREADS=2 runSolver "$restart"
-setEntry "$restart" system/controlDict startFrom latestTime
-setEntry "$restart" system/controlDict endTime $endTime
-OMP_NUM_THREADS=2 check "restarted run" runSolver "$restart"
-sameResults "restart equals an uninterrupted run bit for bit" \
-    "$one" "$restart" $endTime
-
-# 2 and 3 ranks: the same particles, and the same balance file
-for n in 2 3
-do
-    par="$(makeCase ranks$n $endTime)" || exit 1
-    decompose "$par" simple $n
-    OMP_NUM_THREADS=1 runParallel "$par" $n
-    runChecker "$n ranks" "$testLib/checkSameParticles.py" \
-        "$n ranks: particles equal the serial run's" "$one" "$par" $endTime
-done
+# 1 and 2 threads, a restart, 2 and 3 ranks; and the 3 ranks' files
+sameBitsEverywhere "" "$one" makeCase $endTime $halfTime
+par="$testRunDir/outflow_ranks3"
 sameFiles "3 ranks: sphWaterVolume and sphDischarge write the serial run's files" \
     "$one" "$par" 2 postProcessing/volume/0/volume.dat \
     postProcessing/discharge/0/discharge.dat
