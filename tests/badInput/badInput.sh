@@ -91,8 +91,9 @@ expectFailure "bad input: no wall patch" "$c" \
 
 # An open patch that brings water in: its bad input first (a velocity out
 # of the domain, no water beside it at the start), then an inlet whose
-# condition sphFoam cannot yet run (only a planar patch with a fixedValue
-# uniform velocity); and an open patch whose condition it cannot read. Each stops, never a silent wall or sink. The tank's right wall
+# patch sphFoam cannot yet run (a flow rate through a patch that is not
+# planar); and an open patch whose condition it cannot read. Each stops,
+# never a silent wall or sink. The tank's right wall
 # joins the open patch atmosphere, so that the water stands beside it
 c="$(variant inletOutward)"
 foamDictionary -entry boundaryField/atmosphere -set \
@@ -105,7 +106,7 @@ foamDictionary -entry boundaryField/atmosphere -set \
     "{ type fixedValue; value uniform (0 -0.1 0); }" "$c/0/U" > /dev/null
 expectFailure "bad input: an inlet with no water beside it" "$c" \
     "Open patch atmosphere of 0/U brings water in (fixedValue) but no cell" \
-    "variableHeightFlowRateInletVelocity"
+    "give its cells water (setFields)"
 c="$(variant inlet)"
 openRightWall "$c"
 blockMesh -case "$c" > "$c/log.blockMesh" 2>&1
@@ -115,7 +116,7 @@ foamDictionary -entry boundaryField/atmosphere -set \
     "$c/0/U" > /dev/null
 expectFailure "bad input: an inlet sphFoam cannot yet run" "$c" \
     "Open patch atmosphere has the condition flowRateInletVelocity on U" \
-    "only through a planar patch with a fixedValue uniform velocity" \
+    "only through a planar patch with a uniform velocity" \
     "pressureInletOutletVelocity"
 c="$(variant unreadOpenPatch)"
 foamDictionary -entry boundaryField/atmosphere/type -set mappedField \

@@ -64,7 +64,9 @@ void Foam::sphDensityFilters::shepard(sphSystem& s)
                         if (&P != &F || j != i) add(r2, P.m[j], P.rho[j]);
                     }
                 );
-                rhoNew[i] = num/den;
+                // (an inlet's dry buffer particle, of no mass, alone:
+                // as it is)
+                rhoNew[i] = den > 0 ? num/den : F.rho[i];
             }
         }
     );

@@ -9,6 +9,7 @@
 #include "Time.H"
 #include "volFields.H"
 #include "sphInflow.H"
+#include "Constant.H"
 
 const Foam::wordList Foam::sphOpenPatches::outflowConditions
 ({
@@ -74,9 +75,10 @@ void checkInlet
             << " has a flow rate (" << type << ") and no area: a flow rate"
             << " needs faces to pass through" << exit(FatalIOError);
     }
-    // Wetted at the start: the water of its cells (setFields), unless the
-    // condition gives the water's height itself
-    if (alpha && !type.starts_with("variableHeight"))
+    // Wetted at the start: the water of its cells (setFields); a variable
+    // height's flow rate needs it as OpenFOAM's does (its velocity is the
+    // flow rate over the wetted area)
+    if (alpha)
     {
         scalar wet = 0;
         const labelUList& cells = pp.faceCells();
@@ -90,47 +92,117 @@ void checkInlet
                 << "Open patch " << pp.name() << " of " << file.c_str()
                 << " brings water in (" << type << ") but no cell beside"
                 << " it holds water at the start (" << alpha->name()
-                << " below 0.5), and its condition prescribes no water"
-                << " height: give its cells water (setFields) or a"
-                << " variableHeightFlowRateInletVelocity"
+                << " below 0.5): give its cells water (setFields)"
                 << exit(FatalError);
         }
     }
 }
 
-//- A planar patch with a fixedValue uniform velocity: an inlet
-bool fixedInlet
+//- A uniform value of U's entry key ("uniform v" on every rank holding
+//  faces of the patch: a processor folder's U lists none where its rank
+//  holds none); false where it is not uniform
+template<class Type>
+bool uniformEntry
 (
     const Foam::polyPatch& pp,
     const Foam::dictionary& U,
+    const Foam::word& key,
+    Type& value
+)
+{
+    using namespace Foam;
+    bool uniform = true;
+    value = pTraits<Type>::min;
+    if (pp.size())
+    {
+        ITstream& is = U.lookup(key);
+        uniform = (word(is) == "uniform");
+        if (uniform)
+        {
+            value = pTraits<Type>(is);
+        }
+    }
+    reduce(uniform, andOp<bool>());
+    reduce(value, maxOp<Type>());
+    return uniform;
+}
+
+
+//- The law of an inlet's velocity from its U condition; false where
+//  sphFoam cannot run it
+bool readLaw
+(
+    const Foam::polyPatch& pp,
+    const Foam::dictionary& U,
+    Foam::sphInlet& inlet
+)
+{
+    using namespace Foam;
+    typedef sphInlet::law law;
+    const word type(U.get<word>("type"));
+    if (type == "fixedValue" || type == "surfaceNormalFixedValue")
+    {
+        vector value(Zero);
+        if (type == "fixedValue")
+        {
+            if (!U.found("value") || !uniformEntry(pp, U, "value", value))
+            {
+                return false;
+            }
+        }
+        else
+        {
+            // U = refValue times the outward normal
+            scalar ref = 0;
+            if (!uniformEntry(pp, U, "refValue", ref))
+            {
+                return false;
+            }
+            value = -ref*inlet.normal;
+        }
+        inlet.kind = law::velocity;
+        inlet.velocity.reset(new Function1Types::Constant<vector>("U", value));
+    }
+    else if (type == "uniformFixedValue")
+    {
+        inlet.kind = law::velocity;
+        inlet.velocity = Function1<vector>::New("uniformValue", U);
+    }
+    else if (type == "flowRateInletVelocity")
+    {
+        // Over the whole patch (OpenFOAM's: Q over the patch's area)
+        inlet.kind = law::flowRate;
+        inlet.massFlowRate = !U.found("volumetricFlowRate");
+        inlet.flowRate = Function1<scalar>::New
+        (
+            inlet.massFlowRate ? "massFlowRate" : "volumetricFlowRate", U
+        );
+    }
+    else if (type == "variableHeightFlowRateInletVelocity")
+    {
+        // Over the wetted part (OpenFOAM's: Q over the water's area)
+        inlet.kind = law::wettedFlowRate;
+        inlet.flowRate = Function1<scalar>::New("flowRate", U);
+    }
+    else
+    {
+        return false;
+    }
+    inlet.condition = type;
+    return true;
+}
+
+
+//- A planar patch: the inlet's plane, from the face with the lowest
+//  centre; false where the patch is not planar
+bool planarInlet
+(
+    const Foam::polyPatch& pp,
     const Foam::scalar depth,
     Foam::sphInlet& inlet
 )
 {
     using namespace Foam;
-    if (U.get<word>("type") != "fixedValue" || !U.found("value"))
-    {
-        return false;
-    }
-    // Uniform on every rank that holds faces of the patch (a processor
-    // folder's U lists no value where its rank holds none)
-    bool uniform = true;
-    vector value(vector::uniform(-VGREAT));
-    if (pp.size())
-    {
-        ITstream& is = U.lookup("value");
-        uniform = (word(is) == "uniform");
-        if (uniform)
-        {
-            value = vector(is);
-        }
-    }
-    reduce(uniform, andOp<bool>());
-    reduce(value, maxOp<vector>());
-    if (!uniform)
-    {
-        return false;
-    }
     // The plane through the face with the lowest centre (by x, then y,
     // then z, over every rank's faces): the same bits however the mesh is
     // decomposed
@@ -170,7 +242,6 @@ bool fixedInlet
     }
     inlet.patch = pp.index();
     inlet.name = pp.name();
-    inlet.U = value;
     inlet.origin = centre;
     inlet.normal = -n;
     inlet.depth = depth;
@@ -216,7 +287,7 @@ Foam::List<Foam::sphInlet> Foam::sphOpenPatches::check
         {
             checkInlet(pp, *d, file, alpha);
             sphInlet inlet;
-            if (fixedInlet(pp, *d, depth, inlet))
+            if (planarInlet(pp, depth, inlet) && readLaw(pp, *d, inlet))
             {
                 inlets.append(inlet);
                 continue;
@@ -229,8 +300,11 @@ Foam::List<Foam::sphInlet> Foam::sphOpenPatches::check
             << (
                    inflow
                  ? ": water comes in through it, and sphFoam lets water in"
-                   " only through a planar patch with a fixedValue uniform"
-                   " velocity (the other inlets are work to come)."
+                   " only through a planar patch with a uniform velocity"
+                   " (fixedValue, surfaceNormalFixedValue,"
+                   " uniformFixedValue) or a flow rate"
+                   " (flowRateInletVelocity,"
+                   " variableHeightFlowRateInletVelocity)."
                  : ", which sphFoam cannot read as an outflow or a wall."
                )
             << nl << "    An open patch lets the water out; its U condition"

@@ -12,9 +12,11 @@ Description
     case's first time folder: water leaves through them freely (the
     particles that cross them go out of the domain), which is what
     interFoam's outflow conditions mean (outflowConditions). A planar patch
-    with a fixedValue uniform velocity into the domain and water beside it
-    at the start is an inlet (sphInflow). Any other condition that brings
-    water in (a flow rate, a wave maker's waveVelocity, ...) or that sphFoam
+    whose U condition brings water in with a uniform velocity (fixedValue,
+    surfaceNormalFixedValue, uniformFixedValue with a Function1 in time) or
+    a flow rate (flowRateInletVelocity, variableHeightFlowRateInletVelocity)
+    is an inlet (sphInflow). Any other condition that brings water in (a
+    wave maker's waveVelocity, a non-uniform profile, ...) or that sphFoam
     cannot read stops the run with an error naming the patch, the file and
     the condition, so that an inlet is never silently a sink.
 
@@ -43,12 +45,10 @@ extern const wordList outflowConditions;
 extern const wordList inflowConditions;
 
 //- Check every open patch (wall: sphWallPatches::select; alpha: the
-//  water at the start, or nullptr); stops on an inlet (first on an
-//  inlet's bad input: a velocity out of the domain, a flow rate through no
-//  area, no water beside it at the start and no height prescribed) or a
-//  condition sphFoam cannot read
-//  The inlets it reads (planar, a fixedValue uniform velocity into the
-//  domain, water beside them), each with a buffer depth deep
+//  water at the start, or nullptr) and return the inlets, each with a
+//  buffer depth deep. Stops on an inlet's bad input (a velocity out of the
+//  domain, a flow rate through no area, no water beside it at the start),
+//  on an inlet sphFoam cannot run and on a condition it cannot read
 List<sphInlet> check
 (
     const polyMesh& mesh,

@@ -997,8 +997,9 @@ void Foam::sphSeeding::seedBuffers
 )
 {
     // Behind each inlet, within its depth, the lattice points whose foot on
-    // the patch lies on a face with water in its cell: on the master (the
-    // first exchange hands them to their owners)
+    // the patch lies on a face with water in its cell (on any face for an
+    // inlet wetted as the water rises): on the master (the first exchange
+    // hands them to their owners)
     DynamicList<point> points;
     DynamicList<label> ids;
     DynamicList<label> patches;
@@ -1008,7 +1009,11 @@ void Foam::sphSeeding::seedBuffers
         DynamicList<pointField> mine;
         forAll(pp, facei)
         {
-            if (alpha[pp.faceCells()[facei]] > 0.5)
+            if
+            (
+                sphInflow::wholePatch(inlet)
+             || alpha[pp.faceCells()[facei]] > 0.5
+            )
             {
                 mine.append(pp[facei].points(mesh.points()));
             }

@@ -255,6 +255,8 @@ void Foam::sphSolver::makeSystem
     );
     if (inflow_)
     {
+        // The inlets' velocities and wetted buffers at the start
+        inflow_->update(system_->fluid, runTime_.value());
         system_->inflow = inflow_.get();
     }
     sphStep::start(system_());
@@ -352,14 +354,37 @@ void Foam::sphSolver::admitInflow()
 }
 
 
-void Foam::sphSolver::setUpInflow(const dictionary* state)
+void Foam::sphSolver::setUpInflow
+(
+    const dictionary* state,
+    const scalar mass,
+    const scalar c0
+)
 {
     const List<sphInlet>& inlets = seeding_->inlets;
     if (inlets.empty())
     {
         return;
     }
-    inflow_.reset(new sphInflow(inlets, mesh_.boundaryMesh().size()));
+    inflow_.reset
+    (
+        new sphInflow
+        (
+            inlets, mesh_, g_, params_.dx, mass,
+            mass/params_.rho0*seeding_->depth,
+            taitEquationOfState(params_.rho0, c0, params_.gamma)
+        )
+    );
+    for (const sphInlet& inlet : inlets)
+    {
+        Info<< "Inlet " << inlet.name << " (" << inlet.condition
+            << "): buffer " << inlet.depth << " m deep"
+            << (
+                   sphInflow::wholePatch(inlet)
+                 ? " behind the whole patch, wetted below the water at it"
+                 : " behind the faces wetted at the start"
+               ) << endl;
+    }
     if (state)
     {
         inflow_->nextId = state->get<label>("nextId");
@@ -372,11 +397,6 @@ void Foam::sphSolver::setUpInflow(const dictionary* state)
         largest = max(largest, max(seeding_->bufferIds));
     }
     inflow_->nextId = returnReduce(largest, maxOp<label>()) + 1;
-    for (const sphInlet& inlet : inlets)
-    {
-        Info<< "Inlet " << inlet.name << ": velocity " << inlet.U
-            << ", buffer " << inlet.depth << " m deep" << endl;
-    }
 }
 
 
@@ -526,8 +546,12 @@ void Foam::sphSolver::log(const clockTime& clock) const
         << "deltaT = " << runTime_.deltaTValue()
         << "  step = " << step_
         << "  particles = " << nParticles(system_->fluid)
-        << " (lost " << count_.lost << ", out " << count_.out << ")" << nl
-        << "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
+        << " (lost " << count_.lost << ", out " << count_.out << ")" << nl;
+    if (inflow_)
+    {
+        inflow_->report(Info);
+    }
+    Info<< "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
         << "  ClockTime = " << runTime_.elapsedClockTime() << " s"
         << "  EstimatedTimeLeft = " << label(left + 0.5) << " s"
         << nl << endl;
@@ -585,6 +609,11 @@ void Foam::sphSolver::run(const label maxSteps)
 
         admitInflow();
         removeLeavingParticles();
+        if (inflow_)
+        {
+            // The next step's inlet velocities and wetted buffers
+            inflow_->update(s.fluid, runTime_.value());
+        }
 
         // Sorted and with its pressures: the state function objects and
         // writes see, and the next step starts from

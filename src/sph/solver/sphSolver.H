@@ -192,8 +192,14 @@ class sphSolver
         void admitInflow();
 
         //- The inlets of the seeding, their next id from the largest id
-        //  seeded (seeding) or from the state (a restart)
-        void setUpInflow(const dictionary* state);
+        //  seeded (seeding) or from the state (a restart); mass: the
+        //  particles', c0: the run's sound speed
+        void setUpInflow
+        (
+            const dictionary* state,
+            const scalar mass,
+            const scalar c0
+        );
         //- Stop, on every rank, if any rank's step made a particle bad
         void checkStep(const label bad) const;
 

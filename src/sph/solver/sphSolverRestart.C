@@ -124,7 +124,7 @@ void Foam::sphSolver::restart
     step_ = state.get<label>("step");
     writeOrigin_ = state.get<scalar>("writeOrigin");
     count_.read(state);
-    setUpInflow(&state);
+    setUpInflow(&state, mass, c0);
     checkCloud(fluid, state);
 
     // The exact time (the folder name is rounded)

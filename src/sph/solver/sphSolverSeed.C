@@ -290,15 +290,15 @@ void Foam::sphSolver::seed
     setInitialVelocity(fluid);
 
     // The inlets' buffers, at the inlet's velocity
-    setUpInflow(nullptr);
+    setUpInflow(nullptr, mass, c0);
     const label nFluid = fluid.size();
     fluid.setSize(nFluid + S.bufferPoints.size());
     forAll(S.bufferPoints, k)
     {
         const label i = nFluid + k;
         fluid.r[i] = S.bufferPoints[k];
-        fluid.u[i] = inflow_->inletOf(S.bufferPatches[k])->U;
-        fluid.uPrev[i] = fluid.u[i];
+        fluid.u[i] = Zero;
+        fluid.uPrev[i] = Zero;
         fluid.rho[i] = hydrostatic(fluid.r[i]);
         fluid.rhoPrev[i] = fluid.rho[i];
         fluid.m[i] = mass;
