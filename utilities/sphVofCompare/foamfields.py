@@ -61,6 +61,10 @@ def cloud(case, time, name="sphCloud"):
         out[field] = read_vectors(os.path.join(d, field))
     for field in ("p", "rho", "rhoPrev", "mass"):
         out[field] = read_scalars(os.path.join(d, field))
+    # The buffers' particles (inlets, outflow) have a patch of their own
+    path = os.path.join(d, "patch")
+    if os.path.exists(path):
+        out["patch"] = [int(v) for v in read_scalars(path)]
     return out
 
 

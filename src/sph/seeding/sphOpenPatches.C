@@ -243,7 +243,7 @@ bool planarInlet
     inlet.patch = pp.index();
     inlet.name = pp.name();
     inlet.origin = centre;
-    inlet.normal = -n;
+    inlet.normal = vector::zero - n;  // (no -0 in the log)
     inlet.depth = depth;
     return true;
 }
