@@ -43,9 +43,12 @@ public:
         labelList id;
 
         //- Boundary particles: the wall patch they stand behind. Fluid
-        //  particles: the inlet patch whose buffer holds them (-1: in the
-        //  domain)
+        //  particles: the inlet patch whose buffer holds them (inDomain:
+        //  in the domain)
         labelList patch;
+
+        //- The patch of a fluid particle in the domain
+        static constexpr label inDomain = -1;
 
         //- 1 for a copy of a particle another rank owns (a halo particle
         //  of a parallel run: its neighbours are not all here, so its

@@ -545,8 +545,13 @@ void Foam::sphSolver::log(const clockTime& clock) const
     Info<< "Time = " << runTime_.timeName() << nl
         << "deltaT = " << runTime_.deltaTValue()
         << "  step = " << step_
-        << "  particles = " << nParticles(system_->fluid)
-        << " (lost " << count_.lost << ", out " << count_.out << ")" << nl;
+        << "  particles = " << count_.expected() - count_.buffer
+        << " (lost " << count_.lost << ", out " << count_.out << ")";
+    if (count_.buffer)
+    {
+        Info<< " + " << count_.buffer << " in buffers";
+    }
+    Info<< nl;
     if (inflow_)
     {
         inflow_->report(Info);

@@ -43,6 +43,32 @@ Foam::sphInlet::sphInlet(const sphInlet& inlet)
 {}
 
 
+void Foam::sphInlet::operator=(const sphInlet& inlet)
+{
+    if (this != &inlet)
+    {
+        patch = inlet.patch;
+        name = inlet.name;
+        condition = inlet.condition;
+        origin = inlet.origin;
+        normal = inlet.normal;
+        depth = inlet.depth;
+        kind = inlet.kind;
+        velocity.reset
+        (
+            inlet.velocity ? inlet.velocity->clone().ptr() : nullptr
+        );
+        flowRate.reset
+        (
+            inlet.flowRate ? inlet.flowRate->clone().ptr() : nullptr
+        );
+        massFlowRate = inlet.massFlowRate;
+        U = inlet.U;
+        surface = inlet.surface;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * sphInflow * * * * * * * * * * * * * * * //
 
 Foam::sphInflow::sphInflow
@@ -99,7 +125,7 @@ Foam::scalar Foam::sphInflow::measureSurface
     scalar highest = -GREAT;
     forAll(fluid.r, i)
     {
-        if (fluid.patch[i] < 0 && !fluid.halo[i])
+        if (fluid.patch[i] == sphParticles::inDomain && !fluid.halo[i])
         {
             const scalar d = inlet.distance(fluid.r[i]);
             if (d > 0 && d < inlet.depth)
@@ -291,7 +317,7 @@ Foam::label Foam::sphInflow::admit(sphParticles& fluid, scalar& mass)
         fluid.halo[j] = 0;
         fluid.id[j] = nextId + findSortedIndex(all, fluid.id[i]);
         // The crossing one is water of the domain now
-        fluid.patch[i] = -1;
+        fluid.patch[i] = sphParticles::inDomain;
     }
     nextId += nAll;
     return nAll;

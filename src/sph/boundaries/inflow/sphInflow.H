@@ -85,7 +85,11 @@ public:
     scalar surface;
 
     sphInlet();
+
+    //- Copies clone the laws (OpenFOAM's List copies by assignment, which
+    //  an autoPtr would take the law away from the list copied)
     sphInlet(const sphInlet& inlet);
+    void operator=(const sphInlet& inlet);
 
     //- Signed distance of p from the plane, positive in the domain
     scalar distance(const point& p) const { return (p - origin) & normal; }
