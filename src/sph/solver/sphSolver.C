@@ -116,6 +116,7 @@ Foam::sphSolver::sphSolver
     writeOrigin_(runTime.startTime().value()),
     stepsThisRun_(0),
     loopSeconds_(0),
+    inOutSeconds_(0),
     loopCpuSeconds_(0)
 {
     // The models read their entries before anything is seeded, so that a
@@ -612,12 +613,16 @@ void Foam::sphSolver::run(const label maxSteps)
         ++stepsThisRun_;
         checkStep(bad);
 
-        admitInflow();
-        removeLeavingParticles();
-        if (inflow_)
         {
-            // The next step's inlet velocities and wetted buffers
-            inflow_->update(s.fluid, runTime_.value());
+            const clockTime inOut;
+            admitInflow();
+            removeLeavingParticles();
+            if (inflow_)
+            {
+                // The next step's inlet velocities and wetted buffers
+                inflow_->update(s.fluid, runTime_.value());
+            }
+            inOutSeconds_ += inOut.elapsedTime();
         }
 
         // Sorted and with its pressures: the state function objects and

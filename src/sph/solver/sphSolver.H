@@ -85,6 +85,9 @@ class sphSolver
         label stepsThisRun_;
         double loopSeconds_;
         double loopCpuSeconds_;
+        //- Wall time of the particles' coming in and going out (the
+        //  inlets' buffers, the test of every particle against the domain)
+        double inOutSeconds_;
 
     // Private Member Functions
 

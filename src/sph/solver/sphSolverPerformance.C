@@ -109,6 +109,13 @@ void Foam::sphSolver::reportPerformance() const
             << " % of the loop; placing them, the absorbers, their sort)"
             << nl;
     }
+    {
+        const double seconds = returnReduce(inOutSeconds_, maxOp<double>());
+        Info<< "    in and out wall time    " << seconds << " s ("
+            << (loopSeconds > 0 ? 100*seconds/loopSeconds : 0)
+            << " % of the loop; the inlets' buffers, the particles that"
+            << " leave)" << nl;
+    }
     Info<< "    neighbours per fluid    "
         << (s.fluid.size() ? sum(nNeighbours)/s.fluid.size() : 0)
         << (Pstream::parRun() ? " (master)" : "") << nl
