@@ -28,19 +28,10 @@ Foam::sphInlet::sphInlet()
 
 Foam::sphInlet::sphInlet(const sphInlet& inlet)
 :
-    patch(inlet.patch),
-    name(inlet.name),
-    condition(inlet.condition),
-    origin(inlet.origin),
-    normal(inlet.normal),
-    depth(inlet.depth),
-    kind(inlet.kind),
-    velocity(inlet.velocity ? inlet.velocity->clone().ptr() : nullptr),
-    flowRate(inlet.flowRate ? inlet.flowRate->clone().ptr() : nullptr),
-    massFlowRate(inlet.massFlowRate),
-    U(inlet.U),
-    surface(inlet.surface)
-{}
+    sphInlet()
+{
+    operator=(inlet);
+}
 
 
 void Foam::sphInlet::operator=(const sphInlet& inlet)

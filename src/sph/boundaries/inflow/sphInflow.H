@@ -143,8 +143,6 @@ public:
         const taitEquationOfState& eos
     );
 
-    const List<sphInlet>& inlets() const { return inlets_; }
-
     //- The inlet of patch (or nullptr)
     const sphInlet* inletOf(const label patch) const
     {
