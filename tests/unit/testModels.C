@@ -239,6 +239,101 @@ TEST_CASE("the corrected kernel gradient is exact for linear fields, next to a w
 }
 
 
+TEST_CASE("the corrected kernel gradient is exact for linear fields in 2D and 3D where it applies in full", "[correction]")
+{
+    // A jittered block of water alone: its faces' particles have half a
+    // support, their L far from I. "on" corrects every particle whose L is
+    // not ill-conditioned, exactly; "interior" blends the correction in
+    // near the faces, and is exact where the support is full (and the
+    // jitter small: its smallest eigenvalue above 0.95)
+    const vector grad(2, -5, 3);
+    for (const word mode : {"on", "interior"})
+    {
+        for (const label nDims : {2, 3})
+        {
+            const dictionary dict
+            (
+                sphTest::settings("dx 0.01; kernelGradientCorrection " + mode + ";")
+            );
+            const sphParameters params(dict);
+            const label n = nDims == 3 ? 10 : 16;
+            autoPtr<sphSystem> s
+            (
+                new sphSystem
+                (
+                    params, nDims, Zero, 20,
+                    sphTest::latticeBox(nDims, n, dx),
+                    sphTest::lattice
+                    (
+                        nDims, n, dx, rho0, mode == "on" ? 0.4 : 0.1
+                    ),
+                    sphParticles()
+                )
+            );
+            sphStep::start(s());
+            sphStep::prepare(s());
+            const sphParticles& F = s->fluid;
+            REQUIRE(s->Linv.size() == F.size());
+            const vector g(grad.x(), grad.y(), nDims == 3 ? grad.z() : 0);
+            const scalar supp = s->kernel->support();
+
+            label nCorrected = 0;
+            label nChecked = 0;
+            scalar worst = 0;
+            forAll(F.r, i)
+            {
+                vector sum(Zero);
+                s->fluidCells.forNeighbours
+                (
+                    F.cell[i],
+                    [&](const label j)
+                    {
+                        const vector d = F.r[i] - F.r[j];
+                        const scalar r = mag(d);
+                        if (r > 0 && r < supp)
+                        {
+                            sum += F.m[j]/F.rho[j]*(g & (F.r[j] - F.r[i]))
+                                *(s->kernel->dWdr(r)/r)*d;
+                        }
+                    }
+                );
+                const tensor& T = s->Linv[i];
+                if (mag(T - tensor::I) > 1e-3)
+                {
+                    ++nCorrected;
+                }
+                const point& r = F.r[i];
+                const scalar far = supp + 0.5*dx;
+                bool full = true;
+                for (label d = 0; d < nDims; ++d)
+                {
+                    full = full && r[d] > far && r[d] < n*dx - far;
+                }
+                if (mode == "on" ? mag(T - tensor::I) > 1e-3 : full)
+                {
+                    ++nChecked;
+                    worst = max(worst, mag((T & sum) - g));
+                }
+                // The empty direction is left alone
+                if (nDims == 2)
+                {
+                    CHECK(T.zz() == 1);
+                    CHECK(T.xz() == 0);
+                    CHECK(T.zx() == 0);
+                }
+            }
+            INFO(mode << " in " << nDims << "D: " << nCorrected << " of "
+                << F.size() << " corrected, " << nChecked
+                << " checked, worst error " << worst);
+            // "interior" leaves the faces' particles their plain gradient
+            CHECK(nCorrected < (mode == "on" ? F.size() + 1 : F.size()));
+            CHECK(nChecked >= (nDims == 3 ? 8 : 36));
+            CHECK(worst < 1e-9*mag(g));
+        }
+    }
+}
+
+
 TEST_CASE("the corrected gradient leaves the density diffusion weights as they are", "[correction][diffusion]")
 {
     // A jittered block with a wall below and a free surface above, where

@@ -11,8 +11,9 @@ Description
     1999), entry `kernelGradientCorrection` (docs/method.md, section 5a):
     each fluid particle's renormalisation matrix
         L_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij
-    over its fluid and boundary neighbours is inverted (Eigen's symmetric
-    eigensolver), and the pair loop uses L_i^-1 grad_i W_ij in place of
+    over its fluid and boundary neighbours is inverted (in 2D in closed
+    form, in 3D by its cofactors, its eigenvalues by Eigen's closed form),
+    and the pair loop uses L_i^-1 grad_i W_ij in place of
     grad_i W_ij, so that the gradient of any linear field is exact.
         on:       every particle (the paper's), except where L_i is
                   ill-conditioned (smallest/largest eigenvalue below 0.05)
