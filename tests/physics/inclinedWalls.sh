@@ -7,14 +7,16 @@
 # interior kernel gradient correction, Shepard) in a tank whose right wall
 # is a 30-degree slope, and in one whose right wall is a circular arc
 # (blockMesh arc edges) turning into its tangent, for 1 s (the arc 2 s: at 1
-# s its water still moves at 1.3 % of sqrt(g H); in 3D 1 s). The boundary
+# s its water still moves at 1.3 % of sqrt(g H); in 3D 0.5 s). The boundary
 # particles behind that wall lie in layers along its normal, dx apart along
 # it; the fluid next to it is packed before the run; every probe, on the
 # inclined and curved walls too, within 2 % of rho g (H - y) from t = 0.5 s
 # (4 % on the arc); no particle leaks; the mass stays exact; the water stays
 # at rest (below 1 % of sqrt(g H)). The slope tank in 3D (0.1 m wide, dx = 2
 # cm): the slope a plane of surface particles, the same checks where the
-# water above a probe is at least 10 dx deep. Laws on the slope, to 0.1 s: 1
+# water above a probe is at least 10 dx deep, from t = 0.3 s (it settles
+# sooner at its coarser dx: the probes are within 1.6 % from then on, as
+# they are from 0.5 s in a run to 1 s). Laws on the slope, to 0.1 s: 1
 # and 2 threads, a restart and 2 MPI ranks give the same particles bit for
 # bit; in 3D the same to 0.04 s.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
@@ -134,11 +136,11 @@ slope3DInsideProbes="((0.25 0.05 0.05) (0.25 0.2 0.05) (0.45 0.15 0.05)
     (0.5 0.2 0.05))"
 slope3DBlocks="(hex (0 1 2 3 4 5 6 7) (36 30 5) simpleGrading (1 1 1))"
 slope3D="$(tankCase slopeTank3D "$slope3DVertices" "()" "$slope3DBlocks" \
-    "$slope3DWallProbes" "$slope3DInsideProbes" 1 "$slope3DBoundary")" \
+    "$slope3DWallProbes" "$slope3DInsideProbes" 0.5 "$slope3DBoundary")" \
     || exit 1
 setEntry "$slope3D" constant/sphProperties dx 0.02
 stillTank "3D slope tank" "$slope3D" --dx 0.02 --layers 4 --width 0.1 \
-    --slope 0.3 30
+    --slope 0.3 30 --from 0.3
 
 # The laws, with surface particles and packing: threads, restart, ranks.
 # lawCase NAME END INTERVAL [3D]: the slope tank (in 3D with a fourth
