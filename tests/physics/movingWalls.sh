@@ -446,7 +446,7 @@ badMotion()
     expectFailure "bad input: $name" "$c" "$@"
 }
 badMotion "motion solver sphFoam cannot follow" motionSolver \
-    rigidBodyMotion "motionSolver rigidBodyMotion" \
+    velocityLaplacian "motionSolver velocityLaplacian" \
     "dynamicMeshDict" "solidBody" "displacementLaplacian"
 badMotion "displacement solver without pointDisplacement" motionSolver \
     displacementLaplacian "pointDisplacement" "which the case does not have"

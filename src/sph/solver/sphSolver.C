@@ -607,6 +607,12 @@ void Foam::sphSolver::run(const label maxSteps)
             runTime_.setTime(target, runTime_.timeIndex());
         }
 
+        if (wallMotion_ && wallMotion_->floats())
+        {
+            // The bodies move first, by the water's forces now (as
+            // interFoam's mesh moves before its fluid is solved)
+            wallMotion_->advanceBodies(s, s.wallTime, runTime_.value());
+        }
         const label bad = sphStep::step(s, rates_, dt, step_);
         sphStep::placeWalls(s, runTime_.value());
         ++step_;

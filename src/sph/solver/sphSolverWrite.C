@@ -46,6 +46,11 @@ void Foam::sphSolver::write()
         sumOp<label>()
     );
     sphStateIO::writeBoundary(mesh_, s.boundary);
+    if (wallMotion_)
+    {
+        // As interFoam writes its bodies' state (uniform/)
+        wallMotion_->writeBodies(mesh_);
+    }
 
     dictionary state;
     state.add("time", runTime_.value());

@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphWallMotion.H"
+#include "sphFloatingBodies.H"
 #include "sphParticles.H"
 #include "IOdictionary.H"
 #include "solidBodyMotionFunction.H"
@@ -96,9 +97,9 @@ Foam::sphWallMotion::sphWallMotion
     seconds_(0)
 {
     List<labelList> cells;
-    read(mesh, dict, cells);
+    read(mesh, dict, wallPatches, cells);
     assignPatches(mesh, wallPatches, cells);
-    if (functions_.empty())
+    if (functions_.empty() && !bodies_)
     {
         readDisplacement(mesh, dict, wallPatches);
     }
@@ -144,6 +145,7 @@ void Foam::sphWallMotion::read
 (
     const fvMesh& mesh,
     const IOdictionary& dict,
+    const boolList& wallPatches,
     List<labelList>& cells
 )
 {
@@ -228,6 +230,13 @@ void Foam::sphWallMotion::read
             cells[m] = mesh.cellZones()[zonei];
         }
     }
+    else if (solver == "rigidBodyMotion")
+    {
+        bodies_.reset
+        (
+            new sphFloatingBodies(mesh, coeffs, wallPatches, emptyDir_)
+        );
+    }
     else if (solver.starts_with("displacement"))
     {
         // The patches' displacement drives the mesh's: read in
@@ -239,9 +248,10 @@ void Foam::sphWallMotion::read
         FatalIOErrorInFunction(dict)
             << "motionSolver " << solver << ": sphFoam moves its walls with"
             << " the rigid motions of solidBody and multiSolidBodyMotionSolver"
-            << " (OpenFOAM's solidBodyMotionFunctions), or as the conditions"
+            << " (OpenFOAM's solidBodyMotionFunctions), as the conditions"
             << " of pointDisplacement move the wall patches of a displacement"
-            << " solver (displacementLaplacian, ...); it cannot follow "
+            << " solver (displacementLaplacian, ...), or with the bodies of"
+            << " rigidBodyMotion that the water moves; it cannot follow "
             << solver << exit(FatalIOError);
     }
 }
@@ -301,6 +311,17 @@ void Foam::sphWallMotion::assignPatches
             patchMotion_[patchi] = m;
         }
     }
+    if (bodies_)
+    {
+        forAll(patches, patchi)
+        {
+            const label b = bodies_->bodyOfPatch(patchi);
+            if (b >= 0)
+            {
+                patchMotion_[patchi] = functions_.size() + b;
+            }
+        }
+    }
 }
 
 Foam::septernion Foam::sphWallMotion::transformation
@@ -309,6 +330,10 @@ Foam::septernion Foam::sphWallMotion::transformation
     const scalar t
 ) const
 {
+    if (m >= functions_.size())
+    {
+        return bodies_->at(m - functions_.size(), t).T;
+    }
     if (t <= firstTime_)
     {
         return septernion::I;
@@ -323,6 +348,10 @@ void Foam::sphWallMotion::setReference(sphParticles& boundary)
     boundary.wallPoint0 = boundary.wallPoint;
     boundary.uWall.setSize(boundary.size());
     boundary.uWall = Zero;
+    if (bodies_)
+    {
+        bodies_->setReference(boundary);
+    }
 
     // Each particle of a displaced patch follows the nearest piece of the
     // patch to its wall point
@@ -405,6 +434,12 @@ Foam::scalar Foam::sphWallMotion::place
         after[m] =
             this->after(t) == t ? T[m] : transformation(m, this->after(t));
     }
+    // The floating bodies' velocity is their own
+    List<sphFloatingBodies::pose> bodyPose(bodies_ ? bodies_->size() : 0);
+    forAll(bodyPose, b)
+    {
+        bodyPose[b] = bodies_->at(b, t);
+    }
 
     // At t last: the frames of the cloud and the domain then ask for t
     const vectorField dAfter(followerDisplacement(t + deltaT));
@@ -431,7 +466,14 @@ Foam::scalar Foam::sphWallMotion::place
         vector u;
         point r;
         point w = B.wallPoint0[i];
-        if (m >= 0)
+        if (m >= nM)
+        {
+            const sphFloatingBodies::pose& P = bodyPose[m - nM];
+            r = P.T.transformPoint(r0);
+            w = P.T.transformPoint(w);
+            u = P.velocity(r);
+        }
+        else if (m >= 0)
         {
             u = (after[m].transformPoint(r0) - before[m].transformPoint(r0))
                /deltaT;
@@ -487,6 +529,12 @@ Foam::List<Foam::septernion> Foam::sphWallMotion::inverseFrames
     forAll(functions_, m)
     {
         frames.append(inv(transformation(m, t)));
+    }
+    // Water where a floating body was seeded, once it has moved away, is
+    // in the domain in the body's frame
+    for (label b = 0; bodies_ && b < bodies_->size(); ++b)
+    {
+        frames.append(inv(bodies_->at(b, t).T));
     }
     // Water that follows a displaced wall (a piston drawn back) is where
     // the domain would be shifted by its displacement
@@ -677,6 +725,10 @@ void Foam::sphWallMotion::report(Ostream& os) const
             << displacement_->boundaryField()[patchi].type()
             << " condition in pointDisplacement moves its points" << nl;
     }
+    if (bodies_)
+    {
+        bodies_->report(os);
+    }
     forAll(functions_, m)
     {
         os  << "Wall motion " << functions_[m].type() << " of the "
@@ -687,6 +739,26 @@ void Foam::sphWallMotion::report(Ostream& os) const
             if (patchMotion_[patchi] == m) mine.append(patchNames_[patchi]);
         }
         os  << ", wall patches " << flatOutput(mine) << nl;
+    }
+}
+
+void Foam::sphWallMotion::advanceBodies
+(
+    const sphSystem& s,
+    const scalar t0,
+    const scalar t1
+)
+{
+    const clockTime clock;
+    bodies_->advance(s, t0, t1);
+    seconds_ += clock.elapsedTime();
+}
+
+void Foam::sphWallMotion::writeBodies(const objectRegistry& db) const
+{
+    if (bodies_)
+    {
+        bodies_->write(db);
     }
 }
 

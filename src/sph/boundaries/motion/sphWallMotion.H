@@ -73,6 +73,8 @@ namespace Foam
 
 class solidBodyMotionFunction;
 class sphParticles;
+class sphSystem;
+class sphFloatingBodies;
 
 class sphWallMotion
 {
@@ -99,6 +101,10 @@ class sphWallMotion
         //- The case's first time: the motion functions are asked for
         //  later times only (see transformation)
         scalar firstTime_;
+
+        //- Bodies the water moves (rigidBodyMotion): motions nMotions()
+        //  on, one per body
+        autoPtr<sphFloatingBodies> bodies_;
 
     // Walls moved by a displacement (0/pointDisplacement)
 
@@ -209,6 +215,7 @@ class sphWallMotion
         (
             const fvMesh& mesh,
             const IOdictionary& dict,
+            const boolList& wallPatches,
             List<labelList>& cells
         );
 
@@ -307,8 +314,21 @@ public:
         {
             return
                 functions_.size() || displacedPatches_.size()
-             || absorbers_.size();
+             || absorbers_.size() || bodies_.valid();
         }
+
+        //- Whether bodies float (their motion solved from the water's
+        //  forces, step by step)
+        bool floats() const { return bodies_.valid(); }
+
+        //- Solve the floating bodies from t0 to t1 with the water's forces
+        //  of the system's present state (before its step to t1)
+        void advanceBodies(const sphSystem& s, const scalar t0,
+            const scalar t1);
+
+        //- The floating bodies' state as interFoam writes it, in the
+        //  present time of db
+        void writeBodies(const objectRegistry& db) const;
 
         //- Whether a wall absorbs the waves
         bool absorbs() const { return absorbers_.size(); }
@@ -320,7 +340,8 @@ public:
         void absorb(const sphParticles& fluid, const vector& g,
             const scalar dx, const scalar t);
 
-        //- The absorbers' state, for an exact restart
+        //- The absorbers' and floating bodies' state, for an exact
+        //  restart
         void writeState(dictionary& state) const;
         void readState(const dictionary& state);
 
@@ -339,8 +360,9 @@ public:
             firstTime_ = first;
         }
 
-        //- The transformation of motion m at time t; at the case's first
-        //  time and before it the identity (the walls where they were
+        //- The transformation of motion m at time t (a floating body's at
+        //  the times of its last step); at the case's first time and
+        //  before it the identity (the walls where they were
         //  seeded): OpenFOAM's own solvers never ask a function for the
         //  first time (axisRotationMotion divides by zero there) or
         //  before it (tabulated6DoFMotion's table may start there)

@@ -9,6 +9,7 @@
 // them, their state for an exact restart)
 
 #include "sphWallMotion.H"
+#include "sphFloatingBodies.H"
 #include "sphParticles.H"
 #include "IOdictionary.H"
 #include "sphWallPatches.H"
@@ -197,6 +198,10 @@ void Foam::sphWallMotion::absorb
 
 void Foam::sphWallMotion::writeState(dictionary& state) const
 {
+    if (bodies_)
+    {
+        bodies_->writeState(state);
+    }
     if (absorbers_.empty())
     {
         return;
@@ -219,6 +224,10 @@ void Foam::sphWallMotion::writeState(dictionary& state) const
 
 void Foam::sphWallMotion::readState(const dictionary& state)
 {
+    if (bodies_)
+    {
+        bodies_->readState(state);
+    }
     if (absorbers_.empty())
     {
         return;

@@ -1,0 +1,145 @@
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+"""Checks of a run with a floating body that heaves (rigidBodyMotion, one
+prismatic joint along AXIS), the body a box X0 < x < X1, Y0 < y < Y1 (the
+plane of a 2D case, z empty) at the start.
+
+    checkFloatingBody.py follows NAME CASE AXIS X0 Y0 X1 Y1 TOL
+        At every time sphFoam wrote, each boundary particle of the body
+        (inside the box at the start) has moved by q along AXIS, q the
+        joint's state OpenFOAM's model wrote in <time>/uniform/
+        rigidBodyMotionState, within TOL metres; every other boundary
+        particle stands still. One PASS/FAIL line.
+
+    checkFloatingBody.py inside NAME CASE AXIS X0 Y0 X1 Y1 MARGIN
+        At every time, no fluid particle is inside the body's box where q
+        has moved it, farther in than MARGIN. One line.
+
+    checkFloatingBody.py rest NAME CASE AXIS X0 Y0 X1 Y1 MASS THICKNESS
+            WIDTH FROM TO TOL [RHO0]
+        Archimedes: the body of MASS (over the mesh's THICKNESS) floats at
+        rest where the water it displaces weighs as much, its draft
+        d = MASS/(RHO0 X THICKNESS) with X = X1 - X0, in a tank of WIDTH
+        holding the fluid particles' volume (their mass over RHO0): its
+        bottom at rest L - d below the still level L = (A + X d)/WIDTH, A
+        the water's area (the fluid particles' mass over RHO0: a 2D case's
+        particles carry their mass per metre of depth). The mean of q over FROM <= t <= TO (trapezoidal,
+        whole oscillations) puts its bottom within TOL of that draft
+        (relative). One line.
+"""
+
+import os
+import sys
+
+import numpy as np
+
+import foamfields as ff
+
+
+def state_q(case, time):
+    path = os.path.join(case, time, "uniform", "rigidBodyMotionState")
+    with open(path) as f:
+        for line in f:
+            words = line.replace("(", " ").replace(")", " ").split()
+            if words and words[0] == "q":
+                return float(words[2])
+    raise ValueError("no q in " + path)
+
+
+def boundary(case, time):
+    d = os.path.join(case, time, "uniform", "sphBoundary")
+    r = np.array(ff.read_vectors(os.path.join(d, "position")))
+    ids = np.array(ff.read_scalars(os.path.join(d, "id")), dtype=int)
+    return r[np.argsort(ids)]
+
+
+def written_times(case):
+    return [t for t in ff.times(case)
+            if os.path.exists(os.path.join(case, t, "uniform",
+                                           "rigidBodyMotionState"))
+            and os.path.isdir(os.path.join(case, t, "lagrangian"))]
+
+
+def box_args(args):
+    axis = "xyz".index(args[0])
+    x0, y0, x1, y1 = map(float, args[1:5])
+    return axis, (x0, y0, x1, y1)
+
+
+def in_box(r, box, shift, margin=0.0):
+    x0, y0, x1, y1 = box
+    x, y = r[:, 0] - shift[0], r[:, 1] - shift[1]
+    return ((x > x0 + margin) & (x < x1 - margin)
+            & (y > y0 + margin) & (y < y1 - margin))
+
+
+def follows(name, case, args):
+    axis, box = box_args(args)
+    tol = float(args[5])
+    times = written_times(case)
+    b0 = boundary(case, times[0])
+    body = in_box(b0, box, (0, 0))
+    worst, where = 0.0, None
+    for t in times[1:]:
+        move = np.zeros(3)
+        move[axis] = state_q(case, t)
+        err = np.abs(boundary(case, t) - b0 - np.outer(body, move)).max()
+        if err > worst:
+            worst, where = err, t
+    ok = len(times) > 1 and body.sum() > 0 and worst <= tol
+    print("%s %s (%d times, %d of the body's boundary particles, largest "
+          "difference %.3g m at t = %s)"
+          % ("PASS" if ok else "FAIL", name, len(times) - 1, body.sum(),
+             worst, where))
+
+
+def inside(name, case, args):
+    axis, box = box_args(args)
+    margin = float(args[5])
+    worst, n = 0, 0
+    for t in written_times(case):
+        shift = np.zeros(3)
+        shift[axis] = state_q(case, t)
+        r = np.array(ff.cloud(case, t)["position"])
+        worst = max(worst, int(in_box(r, box, shift, margin).sum()))
+        n += 1
+    ok = n > 0 and worst == 0
+    print("%s %s (at most %d fluid particles inside it at %d times)"
+          % ("PASS" if ok else "FAIL", name, worst, n))
+
+
+def rest(name, case, args):
+    axis, box = box_args(args)
+    mass, thickness, width, t0, t1, tol = map(float, args[5:11])
+    rho0 = float(args[11]) if len(args) > 11 else 1000.0
+    times = written_times(case)
+    # (a 2D case's particles carry their mass per metre of depth)
+    water = np.sum(ff.cloud(case, times[0])["mass"])/rho0
+    x0, y0, x1, y1 = box
+    draft = mass/(rho0*(x1 - x0)*thickness)
+    level = (water + (x1 - x0)*draft)/width
+    q_rest = level - draft - y0
+    t = np.array([float(x) for x in times])
+    q = np.array([state_q(case, x) for x in times])
+    m = (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+    if m.sum() < 3:
+        print("FAIL %s: fewer than 3 writes from %g to %g s" % (name, t0, t1))
+        return
+    mean = np.trapz(q[m], t[m])/(t[m][-1] - t[m][0])
+    measured = level - (y0 + mean)
+    err = measured/draft - 1
+    ok = abs(err) <= tol
+    print("%s %s: draft %.4f m against Archimedes' %.4f m (%+.1f %%, within "
+          "%g %%; mean over %g-%g s, heave from %.4f to %.4f m)"
+          % ("PASS" if ok else "FAIL", name, measured, draft, 100*err,
+             100*tol, t0, t1, q[m].min(), q[m].max()))
+
+
+def main(argv):
+    kind, name, case = argv[1:4]
+    {"follows": follows, "inside": inside, "rest": rest}[kind](
+        name, case, argv[4:])
+
+
+if __name__ == "__main__":
+    main(sys.argv)

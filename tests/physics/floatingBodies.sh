@@ -1,0 +1,105 @@
+#!/bin/bash
+# sphFoam: weakly compressible SPH on OpenFOAM cases
+# SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+#
+# A body the water moves, through OpenFOAM's own rigid-body dynamics: the
+# tutorial floatingBox2D (a box of density 500 kg/m^3, 0.2 x 0.1 m, in a
+# tank 1 m wide with water 0.3 m deep, dx = 1 cm), released 2 cm above
+# where it floats at rest, heaving on its prismatic joint
+# (constant/dynamicMeshDict, rigidBodyMotion as interFoam reads it).
+#   - The log names the body; its boundary particles move by the joint's
+#     q that OpenFOAM's model writes in uniform/rigidBodyMotionState, to
+#     round-off, and the tank's stand still.
+#   - No fluid particle is ever inside the box; the mass stays exact.
+#   - Archimedes: over its first whole heave (0.35 to 1.25 s, from one
+#     lowest place to the next) its mean draft is within 5 % of the draft
+#     at which the water it displaces weighs as much as it does (measured
+#     -3.2 % at this dx).
+#   - The laws, to 0.1 s: 1 and 2 threads, a restart at 0.05 s (the body's
+#     state restored from the run's state) and 2 and 3 ranks give the same
+#     particles, boundary particles and state, bit for bit (every rank
+#     writes the serial run's uniform/rigidBodyMotionState).
+#   - Bad input: a body whose patch is not a wall, a body with no patch
+#     that matches.
+. "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
+plan 17
+
+box="0.4 0.27 0.6 0.37"
+
+# floatingCase NAME END: the tutorial meshed, its box cut out (topoSet,
+# subsetMesh) and its water set, to END, writing every 0.05 s at full
+# precision; prints its directory
+floatingCase()
+{
+    local c="$testRunDir/floatingBodies_$1"
+    rm -rf "$c"
+    mkdir -p "$testRunDir"
+    cp -r "$tutorials/floatingBox2D" "$c"
+    (
+        cd "$c" || exit 1
+        rm -rf 0 log.*
+        blockMesh > log.blockMesh 2>&1 \
+            && topoSet > log.topoSet 2>&1 \
+            && subsetMesh -overwrite c0 -patch floatingObject \
+                > log.subsetMesh 2>&1 \
+            && cp -r 0.orig 0 \
+            && setFields > log.setFields 2>&1
+    ) || { echo "floatingCase: $1 failed" 1>&2; return 1; }
+    setEntry "$c" system/controlDict endTime "$2"
+    setEntry "$c" system/controlDict writePrecision 17
+    echo "$c"
+}
+
+# --- The heave, against OpenFOAM's state and Archimedes
+heave="$(floatingCase heave 1.25)" || exit 1
+if OMP_NUM_THREADS=2 runSolver "$heave"
+then
+    pass "floatingBox2D runs to 1.25 s"
+else
+    fail "floatingBox2D runs to 1.25 s" \
+        "$(grep -A4 "FOAM FATAL" "$heave/log.sphFoam" | head -n 6)"
+fi
+checkLog "the log names the body and its patch" \
+    "^Floating body floatingObject \(rigidBodyMotion, 1 degrees of freedom in the model\): the boundary particles of 1\(floatingObject\) move with it" \
+    "$heave/log.sphFoam"
+runChecker "the body follows OpenFOAM's model" \
+    "$testLib/checkFloatingBody.py" follows \
+    "the body's boundary particles move by the joint's q of OpenFOAM's state, the tank's stand still" \
+    "$heave" y $box 1e-12
+runChecker "no water in the body" "$testLib/checkFloatingBody.py" inside \
+    "no fluid particle inside the box at any written time (more than dx/4 in)" \
+    "$heave" y $box 0.0025
+runChecker "Archimedes" "$testLib/checkFloatingBody.py" rest \
+    "mean draft over its first whole heave" \
+    "$heave" y $box 0.1 0.01 1.0 0.35 1.25 0.05
+runChecker "mass" "$testLib/checkMassExact.py" "mass exact at every write" \
+    "$heave"
+
+# --- The laws
+lawCase() { floatingCase "$1" "$2"; }
+one="$(lawCase threads1 0.1)" || exit 1
+OMP_NUM_THREADS=1 check "1-thread run" runSolver "$one"
+sameBitsEverywhere "floating box: " "$one" lawCase 0.1 0.05
+# Every rank holds the body's state that the serial run has
+ranks3="$testRunDir/floatingBodies_ranks3"
+sameFiles "floating box: 3 ranks: every rank writes the serial run's body state" \
+    "$one/0.1/uniform" "$ranks3/processor0/0.1/uniform" 1 rigidBodyMotionState
+sameFiles "floating box: 3 ranks: the last rank too" \
+    "$one/0.1/uniform" "$ranks3/processor2/0.1/uniform" 1 rigidBodyMotionState
+
+# --- Bad input
+# badBody NAME ENTRY VALUE PATTERN...: the case with ENTRY of the body's
+# dictionary set to VALUE fails naming PATTERN...
+badBody()
+{
+    local name="$1" entry="$2" value="$3" c
+    shift 3
+    c="$(floatingCase "bad_${name// /_}" 0.01)" || return 1
+    setEntry "$c" constant/dynamicMeshDict \
+        "rigidBodyMotionCoeffs/bodies/floatingObject/$entry" "$value"
+    expectFailure "bad input: $name" "$c" "$@"
+}
+badBody "body patch not a wall" patches "(atmosphere)" \
+    "Body floatingObject: patch atmosphere is not a wall" "dynamicMeshDict"
+badBody "body patch not in the mesh" patches "(hull)" \
+    "Body floatingObject: no patch matches patches 1(hull)" "floatingObject"
