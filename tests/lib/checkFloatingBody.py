@@ -15,6 +15,15 @@ plane of a 2D case, z empty) at the start.
         At every time, no fluid particle is inside the body's box where q
         has moved it, farther in than MARGIN. One line.
 
+    checkFloatingBody.py swayPitch NAME CASE X0 Y0 Z0 X1 Y1 Z1 OX OY OZ TOL
+        A 3D body (the box X0..X1, Y0..Y1, Z0..Z1 at the start) on a
+        composite joint (Py, Ry) about its frame's origin O, as OpenFOAM's
+        floatingObject: at every time, its boundary particles are moved
+        rigidly (the least-squares rotation R and shift of them, Kabsch,
+        leave no residual above TOL), R turns about y by the joint's q[1]
+        and O moves by q[0] along y (both within TOL), and every other
+        boundary particle stands still. One line.
+
     checkFloatingBody.py rest NAME CASE AXIS X0 Y0 X1 Y1 MASS THICKNESS
             WIDTH FROM TO TOL [RHO0]
         Archimedes: the body of MASS (over the mesh's THICKNESS) floats at
@@ -36,14 +45,28 @@ import numpy as np
 import foamfields as ff
 
 
-def state_q(case, time):
+def state_qs(case, time):
     path = os.path.join(case, time, "uniform", "rigidBodyMotionState")
     with open(path) as f:
         for line in f:
             words = line.replace("(", " ").replace(")", " ").split()
             if words and words[0] == "q":
-                return float(words[2])
+                return [float(w) for w in words[2:2 + int(words[1])]]
     raise ValueError("no q in " + path)
+
+
+def state_q(case, time):
+    return state_qs(case, time)[0]
+
+
+def kabsch(a, b):
+    """Rotation R and shift c with b = R a + c (least squares)."""
+    ca, cb = a.mean(axis=0), b.mean(axis=0)
+    h = (a - ca).T @ (b - cb)
+    u, _, vt = np.linalg.svd(h)
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+    return r, cb - r @ ca
 
 
 def boundary(case, time):
@@ -108,6 +131,32 @@ def inside(name, case, args):
           % ("PASS" if ok else "FAIL", name, worst, n))
 
 
+def sway_pitch(name, case, args):
+    lo, hi = np.array(args[0:3], float), np.array(args[3:6], float)
+    origin = np.array(args[6:9], float)
+    tol = float(args[9])
+    times = written_times(case)
+    b0 = boundary(case, times[0])
+    body = np.all((b0 > lo - 1e-9) & (b0 < hi + 1e-9), axis=1)
+    worst, where = 0.0, None
+    for t in times[1:]:
+        q = state_qs(case, t)
+        b = boundary(case, t)
+        r, c = kabsch(b0[body], b[body])
+        errs = [
+            np.abs(b0[body] @ r.T + c - b[body]).max(),
+            abs(abs(np.arctan2(r[0, 2], r[0, 0])) - abs(q[1])),
+            np.abs(r @ origin + c - origin - np.array([0, q[0], 0])).max(),
+            np.abs(b[~body] - b0[~body]).max()]
+        if max(errs) > worst:
+            worst, where = max(errs), t
+    ok = len(times) > 1 and body.sum() > 0 and worst <= tol
+    print("%s %s (%d times, %d of the body's boundary particles, largest "
+          "difference %.3g at t = %s)"
+          % ("PASS" if ok else "FAIL", name, len(times) - 1, body.sum(),
+             worst, where))
+
+
 def rest(name, case, args):
     axis, box = box_args(args)
     mass, thickness, width, t0, t1, tol = map(float, args[5:11])
@@ -137,7 +186,8 @@ def rest(name, case, args):
 
 def main(argv):
     kind, name, case = argv[1:4]
-    {"follows": follows, "inside": inside, "rest": rest}[kind](
+    {"follows": follows, "inside": inside, "rest": rest,
+     "swayPitch": sway_pitch}[kind](
         name, case, argv[4:])
 
 

@@ -19,10 +19,14 @@
 #     state restored from the run's state) and 2 and 3 ranks give the same
 #     particles, boundary particles and state, bit for bit (every rank
 #     writes the serial run's uniform/rigidBodyMotionState).
+#   - OpenFOAM's own floatingObject (3D, a box that sways and pitches)
+#     runs unchanged but for constant/sphProperties (dx = 5 cm, 0.2 s):
+#     its boundary particles move rigidly, turned and shifted by the
+#     joints' q of OpenFOAM's state (to 1e-12), the mass exact.
 #   - Bad input: a body whose patch is not a wall, a body with no patch
 #     that matches.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 17
+plan 21
 
 box="0.4 0.27 0.6 0.37"
 
@@ -74,6 +78,43 @@ runChecker "Archimedes" "$testLib/checkFloatingBody.py" rest \
     "$heave" y $box 0.1 0.01 1.0 0.35 1.25 0.05
 runChecker "mass" "$testLib/checkMassExact.py" "mass exact at every write" \
     "$heave"
+
+# --- OpenFOAM's own floatingObject (3D: a box on a joint that sways
+# along y and pitches about y, Py and Ry), unchanged but for
+# constant/sphProperties (dx = 5 cm), to 0.2 s
+fo="$testRunDir/floatingBodies_floatingObject"
+rm -rf "$fo"
+cp -r "$WM_PROJECT_DIR/tutorials/multiphase/interFoam/RAS/floatingObject" "$fo"
+sed 's/^dx .*/dx              0.05;/' \
+    "$tutorials/floatingBox2D/constant/sphProperties" \
+    > "$fo/constant/sphProperties"
+(
+    cd "$fo" || exit 1
+    blockMesh > log.blockMesh 2>&1 \
+        && topoSet > log.topoSet 2>&1 \
+        && subsetMesh -overwrite c0 -patch floatingObject \
+            > log.subsetMesh 2>&1 \
+        && rm -rf 0 && cp -r 0.orig 0 \
+        && setFields > log.setFields 2>&1
+) || fail "OpenFOAM's floatingObject meshed" "see $fo"
+setEntry "$fo" system/controlDict endTime 0.2
+setEntry "$fo" system/controlDict writePrecision 17
+if OMP_NUM_THREADS=2 runSolver "$fo"
+then
+    pass "OpenFOAM's floatingObject runs unchanged to 0.2 s"
+else
+    fail "OpenFOAM's floatingObject runs unchanged to 0.2 s" \
+        "$(grep -A4 "FOAM FATAL" "$fo/log.sphFoam" | head -n 6)"
+fi
+checkLog "floatingObject: the log names the body, its 2 degrees of freedom" \
+    "^Floating body floatingObject \(rigidBodyMotion, 2 degrees of freedom" \
+    "$fo/log.sphFoam"
+runChecker "floatingObject follows OpenFOAM's model" \
+    "$testLib/checkFloatingBody.py" swayPitch \
+    "floatingObject: its boundary particles turn about y by q[1] and sway by q[0] of OpenFOAM's state, the tank's stand still" \
+    "$fo" 0.35 0.35 0.1 0.65 0.55 0.6 0.5 0.45 0.1 1e-12
+runChecker "floatingObject: mass" "$testLib/checkMassExact.py" \
+    "floatingObject: mass exact at every write" "$fo"
 
 # --- The laws
 lawCase() { floatingCase "$1" "$2"; }
