@@ -15,6 +15,13 @@ plane of a 2D case, z empty) at the start.
         At every time, no fluid particle is inside the body's box where q
         has moved it, farther in than MARGIN. One line.
 
+    checkFloatingBody.py bodyFile NAME CASE FILE AXIS START TOL
+        The rows of sphBodyMotion's FILE (below CASE) at the times sphFoam
+        wrote: the body origin's place along AXIS is START + q, its
+        velocity qDot, of OpenFOAM's state at that time, within TOL; the
+        other components of the place and of the rotation stay as they
+        started. One line.
+
     checkFloatingBody.py swayPitch NAME CASE X0 Y0 Z0 X1 Y1 Z1 OX OY OZ TOL
         A 3D body (the box X0..X1, Y0..Y1, Z0..Z1 at the start) on a
         composite joint (Py, Ry) about its frame's origin O, as OpenFOAM's
@@ -131,6 +138,39 @@ def inside(name, case, args):
           % ("PASS" if ok else "FAIL", name, worst, n))
 
 
+def state_entry(case, time, key):
+    path = os.path.join(case, time, "uniform", "rigidBodyMotionState")
+    with open(path) as f:
+        for line in f:
+            words = line.replace("(", " ").replace(")", " ").split()
+            if words and words[0] == key:
+                return float(words[2])
+    raise ValueError("no %s in %s" % (key, path))
+
+
+def body_file(name, case, args):
+    path = os.path.join(case, args[0])
+    axis = "xyz".index(args[1])
+    start, tol = float(args[2]), float(args[3])
+    rows = np.loadtxt(path, comments="#", ndmin=2)
+    worst, n = 0.0, 0
+    for t in written_times(case)[1:]:
+        k = np.flatnonzero(np.abs(rows[:, 0] - float(t)) < 1e-9)
+        if len(k) != 1:
+            continue
+        row = rows[k[0]]
+        place, turn, v = row[1:4], row[4:7], row[7:10]
+        others = [place[j] - rows[0, 1 + j] for j in range(3) if j != axis]
+        errs = [abs(place[axis] - start - state_q(case, t)),
+                abs(v[axis] - state_entry(case, t, "qDot")),
+                np.abs(others).max(), np.abs(turn).max()]
+        worst = max(worst, max(errs))
+        n += 1
+    ok = n > 1 and worst <= tol
+    print("%s %s (%d written times in %s, largest difference %.3g)"
+          % ("PASS" if ok else "FAIL", name, n, args[0], worst))
+
+
 def sway_pitch(name, case, args):
     lo, hi = np.array(args[0:3], float), np.array(args[3:6], float)
     origin = np.array(args[6:9], float)
@@ -187,7 +227,7 @@ def rest(name, case, args):
 def main(argv):
     kind, name, case = argv[1:4]
     {"follows": follows, "inside": inside, "rest": rest,
-     "swayPitch": sway_pitch}[kind](
+     "swayPitch": sway_pitch, "bodyFile": body_file}[kind](
         name, case, argv[4:])
 
 

@@ -10,7 +10,8 @@
 #   - The log names the body; its boundary particles move by the joint's
 #     q that OpenFOAM's model writes in uniform/rigidBodyMotionState, to
 #     round-off, and the tank's stand still.
-#   - No fluid particle is ever inside the box; the mass stays exact.
+#   - No fluid particle is ever inside the box; the mass stays exact;
+#     sphBodyMotion writes the body's place and velocity of that state.
 #   - Archimedes: over its first whole heave (0.35 to 1.25 s, from one
 #     lowest place to the next) its mean draft is within 5 % of the draft
 #     at which the water it displaces weighs as much as it does (measured
@@ -26,7 +27,7 @@
 #   - Bad input: a body whose patch is not a wall, a body with no patch
 #     that matches.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 21
+plan 22
 
 box="0.4 0.27 0.6 0.37"
 
@@ -51,6 +52,8 @@ floatingCase()
     ) || { echo "floatingCase: $1 failed" 1>&2; return 1; }
     setEntry "$c" system/controlDict endTime "$2"
     setEntry "$c" system/controlDict writePrecision 17
+    setEntry "$c" system/controlDict functions/bodySPH/writeControl writeTime
+    setEntry "$c" system/controlDict functions/bodySPH/writeInterval 1
     echo "$c"
 }
 
@@ -78,6 +81,9 @@ runChecker "Archimedes" "$testLib/checkFloatingBody.py" rest \
     "$heave" y $box 0.1 0.01 1.0 0.35 1.25 0.05
 runChecker "mass" "$testLib/checkMassExact.py" "mass exact at every write" \
     "$heave"
+runChecker "sphBodyMotion" "$testLib/checkFloatingBody.py" bodyFile \
+    "sphBodyMotion writes the body's place and velocity of OpenFOAM's state" \
+    "$heave" postProcessing/bodySPH/0/bodyMotion.dat y 0.32 1e-9
 
 # --- OpenFOAM's own floatingObject (3D: a box on a joint that sways
 # along y and pitches about y, Py and Ry), unchanged but for

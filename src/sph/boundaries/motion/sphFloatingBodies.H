@@ -158,6 +158,9 @@ public:
 
         label size() const { return names_.size(); }
 
+        //- The moving bodies' names
+        const wordList& names() const { return names_; }
+
         //- The body of patch patchi, -1 if it is not a body's
         label bodyOfPatch(const label patchi) const
         {

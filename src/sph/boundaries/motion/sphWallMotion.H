@@ -321,6 +321,9 @@ public:
         //  forces, step by step)
         bool floats() const { return bodies_.valid(); }
 
+        //- The floating bodies, or nullptr
+        const sphFloatingBodies* bodies() const { return bodies_.get(); }
+
         //- Solve the floating bodies from t0 to t1 with the water's forces
         //  of the system's present state (before its step to t1)
         void advanceBodies(const sphSystem& s, const scalar t0,
