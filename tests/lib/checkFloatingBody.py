@@ -22,6 +22,13 @@ plane of a 2D case, z empty) at the start.
         other components of the place and of the rotation stay as they
         started. One line.
 
+    checkFloatingBody.py sameHeave NAME RIGID SIXDOF AXIS START TOL
+        The same box moved by rigidBodyMotion in case RIGID and by
+        sixDoFRigidBodyMotion (its centre on a line along AXIS, starting
+        at START) in case SIXDOF: at every time both wrote, the centre's
+        place less START is the rigid body's q within TOL, and the boundary
+        particles of the two runs are within TOL of each other. One line.
+
     checkFloatingBody.py swayPitch NAME CASE X0 Y0 Z0 X1 Y1 Z1 OX OY OZ TOL
         A 3D body (the box X0..X1, Y0..Y1, Z0..Z1 at the start) on a
         composite joint (Py, Ry) about its frame's origin O, as OpenFOAM's
@@ -171,6 +178,33 @@ def body_file(name, case, args):
           % ("PASS" if ok else "FAIL", name, n, args[0], worst))
 
 
+def six_dof_centre(case, time, axis):
+    path = os.path.join(case, time, "uniform", "sixDoFRigidBodyMotionState")
+    with open(path) as f:
+        for line in f:
+            words = line.replace("(", " ").replace(")", " ").split()
+            if words and words[0] == "centreOfRotation":
+                return float(words[1 + axis])
+    raise ValueError("no centreOfRotation in " + path)
+
+
+def same_heave(name, rigid, args):
+    six = args[0]
+    axis, start, tol = "xyz".index(args[1]), float(args[2]), float(args[3])
+    worstQ, worstB, n = 0.0, 0.0, 0
+    for t in written_times(rigid)[1:]:
+        if not os.path.isdir(os.path.join(six, t, "uniform")):
+            continue
+        q6 = six_dof_centre(six, t, axis) - start
+        worstQ = max(worstQ, abs(q6 - state_q(rigid, t)))
+        worstB = max(worstB,
+                     np.abs(boundary(rigid, t) - boundary(six, t)).max())
+        n += 1
+    ok = n > 1 and max(worstQ, worstB) <= tol
+    print("%s %s (%d times: heave within %.3g m, boundary particles within "
+          "%.3g m)" % ("PASS" if ok else "FAIL", name, n, worstQ, worstB))
+
+
 def sway_pitch(name, case, args):
     lo, hi = np.array(args[0:3], float), np.array(args[3:6], float)
     origin = np.array(args[6:9], float)
@@ -227,7 +261,8 @@ def rest(name, case, args):
 def main(argv):
     kind, name, case = argv[1:4]
     {"follows": follows, "inside": inside, "rest": rest,
-     "swayPitch": sway_pitch, "bodyFile": body_file}[kind](
+     "swayPitch": sway_pitch, "bodyFile": body_file,
+     "sameHeave": same_heave}[kind](
         name, case, argv[4:])
 
 

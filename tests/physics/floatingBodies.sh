@@ -20,6 +20,10 @@
 #     state restored from the run's state) and 2 and 3 ranks give the same
 #     particles, boundary particles and state, bit for bit (every rank
 #     writes the serial run's uniform/rigidBodyMotionState).
+#   - The same box by sixDoFRigidBodyMotion (dynamicMeshDict.sixDoF, to
+#     0.3 s) heaves as rigidBodyMotion moves it (within 0.1 mm, the
+#     boundary particles too); its laws as above (a restart clears
+#     OpenFOAM's static first-update flag, so it continues exactly).
 #   - OpenFOAM's own floatingObject (3D, a box that sways and pitches)
 #     runs unchanged but for constant/sphProperties (dx = 5 cm, 0.2 s):
 #     its boundary particles move rigidly, turned and shifted by the
@@ -27,7 +31,7 @@
 #   - Bad input: a body whose patch is not a wall, a body with no patch
 #     that matches.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 22
+plan 31
 
 box="0.4 0.27 0.6 0.37"
 
@@ -84,6 +88,26 @@ runChecker "mass" "$testLib/checkMassExact.py" "mass exact at every write" \
 runChecker "sphBodyMotion" "$testLib/checkFloatingBody.py" bodyFile \
     "sphBodyMotion writes the body's place and velocity of OpenFOAM's state" \
     "$heave" postProcessing/bodySPH/0/bodyMotion.dat y 0.32 1e-9
+
+# --- The same box by sixDoFRigidBodyMotion (the tutorial's
+# dynamicMeshDict.sixDoF: its centre on a line along y, its orientation
+# fixed), to 0.3 s: the same heave as rigidBodyMotion's, and the laws
+sixDoFCase()
+{
+    local c
+    c="$(floatingCase "sixDoF_$1" "$2")" || return 1
+    cp "$c/constant/dynamicMeshDict.sixDoF" "$c/constant/dynamicMeshDict"
+    echo "$c"
+}
+six="$(sixDoFCase heave 0.3)" || exit 1
+OMP_NUM_THREADS=2 check "sixDoFRigidBodyMotion runs" runSolver "$six"
+runChecker "sixDoF against rigidBodyMotion" "$testLib/checkFloatingBody.py" \
+    sameHeave \
+    "sixDoFRigidBodyMotion heaves the box as rigidBodyMotion does" \
+    "$heave" "$six" y 0.32 1e-4
+sixOne="$(sixDoFCase threads1 0.1)" || exit 1
+OMP_NUM_THREADS=1 check "sixDoF: 1-thread run" runSolver "$sixOne"
+sameBitsEverywhere "sixDoF: " "$sixOne" sixDoFCase 0.1 0.05
 
 # --- OpenFOAM's own floatingObject (3D: a box on a joint that sways
 # along y and pitches about y, Py and Ry), unchanged but for

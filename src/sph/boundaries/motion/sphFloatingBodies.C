@@ -8,56 +8,23 @@
 #include "sphSystem.H"
 #include "sphBoundary.H"
 #include "fullPrecision.H"
-#include "rigidBodyMotion.H"
 #include "IOdictionary.H"
-#include "OneConstant.H"
-#include "wordRes.H"
 
 Foam::sphFloatingBodies::sphFloatingBodies
 (
+    autoPtr<sphBodyDynamics>&& dynamics,
     const fvMesh& mesh,
     const dictionary& coeffs,
     const boolList& wallPatches,
     const label emptyDir
 )
 :
-    time_(mesh.time()),
-    coeffs_(coeffs),
-    nIter_(coeffs.getOrDefault<label>("nIter", 1)),
+    dynamics_(std::move(dynamics)),
     emptyDir_(emptyDir),
     depth_(1),
     tBefore_(mesh.time().value()),
     tAfter_(mesh.time().value())
 {
-    // The state as rigidBodyMeshMotion takes it
-    IOobject stateIO
-    (
-        "rigidBodyMotionState",
-        time_.timeName(),
-        "uniform",
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (stateIO.typeHeaderOk<IOdictionary>(true))
-    {
-        makeModel(IOdictionary(stateIO));
-    }
-    else
-    {
-        makeModel(coeffs_);
-    }
-
-    if (coeffs_.found("ramp"))
-    {
-        ramp_ = Function1<scalar>::New("ramp", coeffs_);
-    }
-    else
-    {
-        ramp_.reset(new Function1Types::OneConstant<scalar>("ramp"));
-    }
-
     if (emptyDir_ >= 0)
     {
         const boundBox& bb = mesh.bounds();
@@ -67,66 +34,49 @@ Foam::sphFloatingBodies::sphFloatingBodies
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     patchNames_ = patches.names();
     bodyOfPatch_.setSize(patches.size(), -1);
-    const dictionary& bodies = coeffs_.subDict("bodies");
-    for (const entry& e : bodies)
+    const wordList& names = dynamics_->names();
+    forAll(names, b)
     {
-        if (!e.isDict() || !e.dict().found("patches"))
-        {
-            continue;
-        }
-        const dictionary& body = e.dict();
-        const word& name = e.keyword();
-        const label id = model_->bodyID(name);
-        if (id < 0)
-        {
-            FatalIOErrorInFunction(body)
-                << "Body " << name << " is merged into another body and"
-                << " cannot have patches of its own" << exit(FatalIOError);
-        }
-        const wordRes names(body.get<wordRes>("patches"));
-        const labelList found(patches.patchSet(names).sortedToc());
+        const wordRes& wanted = dynamics_->patches()[b];
+        const labelList found(patches.patchSet(wanted).sortedToc());
         if (found.empty())
         {
-            FatalIOErrorInFunction(body)
-                << "Body " << name << ": no patch matches patches "
-                << flatOutput(names) << ". The mesh's patches: "
+            FatalIOErrorInFunction(coeffs)
+                << "Body " << names[b] << ": no patch matches patches "
+                << flatOutput(wanted) << ". The mesh's patches: "
                 << flatOutput(patches.names()) << exit(FatalIOError);
         }
-        const label b = names_.size();
         for (const label patchi : found)
         {
             if (!wallPatches[patchi])
             {
-                FatalIOErrorInFunction(body)
-                    << "Body " << name << ": patch " << patches[patchi].name()
-                    << " is not a wall (type wall, or a wall condition on U):"
-                    << " only walls have boundary particles to move"
-                    << exit(FatalIOError);
+                FatalIOErrorInFunction(coeffs)
+                    << "Body " << names[b] << ": patch "
+                    << patches[patchi].name() << " is not a wall (type wall,"
+                    << " or a wall condition on U): only walls have boundary"
+                    << " particles to move" << exit(FatalIOError);
             }
             if (bodyOfPatch_[patchi] >= 0)
             {
-                FatalIOErrorInFunction(body)
+                FatalIOErrorInFunction(coeffs)
                     << "Patch " << patches[patchi].name() << " belongs to"
-                    << " bodies " << names_[bodyOfPatch_[patchi]] << " and "
-                    << name << exit(FatalIOError);
+                    << " bodies " << names[bodyOfPatch_[patchi]] << " and "
+                    << names[b] << exit(FatalIOError);
             }
             bodyOfPatch_[patchi] = b;
         }
-        names_.append(name);
-        bodyIds_.append(id);
         patches_.append(found);
     }
-    if (names_.empty())
+    if (patches_.empty())
     {
-        FatalIOErrorInFunction(bodies)
-            << "No body of rigidBodyMotionCoeffs has patches: sphFoam moves"
-            << " the boundary particles of a body's wall patches"
-            << exit(FatalIOError);
+        FatalIOErrorInFunction(coeffs)
+            << "No body has patches: sphFoam moves the boundary particles of"
+            << " a body's wall patches" << exit(FatalIOError);
     }
-    particleIds_.setSize(names_.size());
-    force_.setSize(names_.size(), Zero);
-    moment_.setSize(names_.size(), Zero);
-    before_ = poses();
+    particleIds_.setSize(size());
+    force_.setSize(size(), Zero);
+    moment_.setSize(size(), Zero);
+    before_ = dynamics_->poses();
     after_ = before_;
 }
 
@@ -135,35 +85,9 @@ Foam::sphFloatingBodies::~sphFloatingBodies()
 {}
 
 
-void Foam::sphFloatingBodies::makeModel(const dictionary& state)
-{
-    model_.reset(new RBD::rigidBodyMotion(time_, coeffs_, state));
-}
-
-
-Foam::List<Foam::sphFloatingBodies::pose>
-Foam::sphFloatingBodies::poses() const
-{
-    List<pose> P(names_.size());
-    forAll(P, b)
-    {
-        const label id = bodyIds_[b];
-        const spatialTransform X0(model_->X0(id));
-        // From the initial state to the present one, as OpenFOAM moves
-        // the body's points
-        P[b].T = septernion(X0.inv() & model_->X00(id));
-        P[b].origin = X0.r();
-        const spatialVector v(model_->v(id, Zero));
-        P[b].v = v.l();
-        P[b].omega = v.w();
-    }
-    return P;
-}
-
-
 void Foam::sphFloatingBodies::setReference(const sphParticles& boundary)
 {
-    List<DynamicList<label>> ids(names_.size());
+    List<DynamicList<label>> ids(size());
     forAll(boundary.id, i)
     {
         const label b = bodyOfPatch(boundary.patch[i]);
@@ -188,7 +112,7 @@ void Foam::sphFloatingBodies::advance
 )
 {
     const sphParticles& B = s.boundary;
-    const label nB = names_.size();
+    const label nB = size();
 
     // The slot of each particle of a body: its place in the body's ids
     List<Map<label>> slotOf(nB);
@@ -229,8 +153,6 @@ void Foam::sphFloatingBodies::advance
         rSlot[b][slot] = B.r[i];
     }
 
-    const scalar ramp = ramp_->value(t1);
-    Field<spatialVector> fx(model_->nBodies(), Zero);
     forAll(fSlot, b)
     {
         reduce(fSlot[b], sumOp<vectorField>());
@@ -253,19 +175,12 @@ void Foam::sphFloatingBodies::advance
         }
         force_[b] = F;
         moment_[b] = M;
-        fx[bodyIds_[b]] = ramp*spatialVector(M, F);
     }
-
-    model_->newTime();
-    model_->g() = ramp*s.g;
-    for (label iter = 0; iter < nIter_; ++iter)
-    {
-        model_->solve(t1, t1 - t0, scalarField(model_->nDoF(), Zero), fx);
-    }
+    dynamics_->solve(t0, t1, force_, moment_, s.g);
 
     before_ = after_;
     tBefore_ = t0;
-    after_ = poses();
+    after_ = dynamics_->poses();
     tAfter_ = t1;
 }
 
@@ -288,7 +203,7 @@ Foam::sphFloatingBodies::pose Foam::sphFloatingBodies::at
     if (t < tBefore_ || t > tAfter_)
     {
         FatalErrorInFunction
-            << "Floating body " << names_[b] << " is asked for time " << t
+            << "Floating body " << names()[b] << " is asked for time " << t
             << ", outside its last step from " << tBefore_ << " to "
             << tAfter_ << exit(FatalError);
     }
@@ -309,15 +224,15 @@ void Foam::sphFloatingBodies::writeState(dictionary& state) const
 {
     const fullPrecision precision;
     dictionary d;
-    model_->state().write(d);
-    state.add("rigidBodyMotionState", d);
+    dynamics_->writeState(d);
+    state.add(dynamics_->stateName(), d);
 }
 
 
 void Foam::sphFloatingBodies::readState(const dictionary& state)
 {
-    makeModel(state.subDict("rigidBodyMotionState"));
-    before_ = poses();
+    dynamics_->readState(state.subDict(dynamics_->stateName()));
+    before_ = dynamics_->poses();
     after_ = before_;
     tBefore_ = state.get<scalar>("time");
     tAfter_ = tBefore_;
@@ -330,7 +245,7 @@ void Foam::sphFloatingBodies::write(const objectRegistry& db) const
     (
         IOobject
         (
-            "rigidBodyMotionState",
+            dynamics_->stateName(),
             db.time().timeName(),
             "uniform",
             db,
@@ -341,9 +256,9 @@ void Foam::sphFloatingBodies::write(const objectRegistry& db) const
     );
     {
         const fullPrecision precision;
-        model_->state().write(dict);
+        dynamics_->writeState(dict);
     }
-    // ASCII, as rigidBodyMeshMotion writes it
+    // ASCII, as OpenFOAM's mesh motion solvers write it
     dict.regIOobject::writeObject
     (
         IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED,
@@ -354,15 +269,15 @@ void Foam::sphFloatingBodies::write(const objectRegistry& db) const
 
 void Foam::sphFloatingBodies::report(Ostream& os) const
 {
-    forAll(names_, b)
+    forAll(patches_, b)
     {
         wordList patchNames(patches_[b].size());
         forAll(patchNames, k)
         {
             patchNames[k] = patchNames_[patches_[b][k]];
         }
-        os  << "Floating body " << names_[b] << " (rigidBodyMotion, "
-            << model_->nDoF() << " degrees of freedom in the model): the"
+        os  << "Floating body " << names()[b] << " ("
+            << dynamics_->describe(b).c_str() << "): the"
             << " boundary particles of " << flatOutput(patchNames)
             << " move with it" << endl;
     }

@@ -8,34 +8,30 @@ Class
 
 Description
     Bodies that the water moves, from the case's constant/dynamicMeshDict
-    as interFoam reads it: motionSolver rigidBodyMotion, its
-    rigidBodyMotionCoeffs given to OpenFOAM's own RBD::rigidBodyMotion
-    (every body, joint, restraint and solver of v1912), so that one body
-    dictionary drives both solvers.
+    as interFoam reads it: motionSolver rigidBodyMotion or
+    sixDoFRigidBodyMotion, whose dynamics are OpenFOAM's own
+    (sphBodyDynamics), so that one body dictionary drives both solvers.
 
-    Each body of the dictionary with `patches` moves the boundary particles
-    of those wall patches. At each step (advance, from t to t + dt):
+    Each body with `patches` moves the boundary particles of those wall
+    patches. At each step (advance, from t0 to t1):
       - the force of the water on each of the body's boundary particles
         (sphBoundary::forces: pressure and artificial viscosity, the
         reaction of what they exert on the water), summed in the order of
         the particles' ids over every rank, times the mesh's depth in 2D
         (as interFoam's forces on the mesh's thickness), and its moment
-        about the origin, as rigidBodyMeshMotion hands them over;
-      - OpenFOAM's model solves from t to t + dt with them (gravity the
-        case's g, inside the model; `ramp` and `nIter` as
-        rigidBodyMeshMotion reads them), on the master, its state
-        scattered to every rank;
-      - the body's pose (the septernion of its transform from its initial
-        state) and velocity at t + dt are kept, those at t too: the walls
-        are placed at t + dt, and at times between (the symplectic
+        about the origin; in 2D the force in the plane and the moment
+        about the empty direction only;
+      - the dynamics move the body from t0 to t1 with them;
+      - the body's pose and velocity at t1 are kept, those at t0 too: the
+        walls are placed at t1, and at times between (the symplectic
         scheme's half step) on the slerp of the two poses with the
         velocities interpolated linearly.
-    The water's forces are those of the state at t (an explicit coupling,
+    The water's forces are those of the state at t0 (an explicit coupling,
     as interFoam's: the body moves before the fluid's step).
 
-    The model's state is kept in the run's state at full precision (an
-    exact restart) and written as interFoam writes it,
-    <time>/uniform/rigidBodyMotionState.
+    The dynamics' state is kept in the run's state at full precision (an
+    exact restart) and written as interFoam writes it, in
+    <time>/uniform/rigidBodyMotionState or sixDoFRigidBodyMotionState.
 
 SourceFiles
     sphFloatingBodies.C
@@ -45,18 +41,10 @@ SourceFiles
 #ifndef sphFloatingBodies_H
 #define sphFloatingBodies_H
 
-#include "fvMesh.H"
-#include "septernion.H"
-#include "labelList.H"
-#include "Function1.H"
+#include "sphBodyDynamics.H"
 
 namespace Foam
 {
-
-namespace RBD
-{
-    class rigidBodyMotion;
-}
 
 class sphParticles;
 class sphSystem;
@@ -65,46 +53,22 @@ class sphFloatingBodies
 {
 public:
 
-    //- A body's pose and velocity at one time: x -> T x, the velocity of
-    //  a point r of the body v + omega ^ (r - origin)
-    struct pose
-    {
-        septernion T;
-        point origin;
-        vector v;
-        vector omega;
-
-        vector velocity(const point& r) const
-        {
-            return v + (omega ^ (r - origin));
-        }
-    };
+    typedef sphBodyPose pose;
 
 
 private:
 
     // Private Data
 
-        //- The model's Time (OpenFOAM's classes need one)
-        const Time& time_;
-
-        //- The coefficients, as read
-        dictionary coeffs_;
-
-        autoPtr<RBD::rigidBodyMotion> model_;
-
-        autoPtr<Function1<scalar>> ramp_;
-        label nIter_;
+        //- The bodies' dynamics (OpenFOAM's)
+        autoPtr<sphBodyDynamics> dynamics_;
 
         //- The empty direction of a 2D case (-1 in 3D) and the mesh's
         //  depth along it (1 in 3D)
         label emptyDir_;
         scalar depth_;
 
-        //- Of each moving body: its name, its id in the model, its wall
-        //  patches
-        wordList names_;
-        labelList bodyIds_;
+        //- Of each moving body: its wall patches
         List<labelList> patches_;
 
         //- The body of each patch, -1 if none; the patches' names
@@ -126,25 +90,14 @@ private:
         vectorField moment_;
 
 
-    // Private Member Functions
-
-        //- Build the model from coeffs with a state dictionary
-        void makeModel(const dictionary& state);
-
-        //- The poses of the model's present state
-        List<pose> poses() const;
-
-
 public:
 
     // Constructors
 
-        //- From rigidBodyMotionCoeffs of the case's dynamicMeshDict; the
-        //  state of uniform/rigidBodyMotionState at the start time if it
-        //  is there (as rigidBodyMeshMotion reads it), else the
-        //  coefficients' own
+        //- The dynamics' bodies on the mesh's wall patches
         sphFloatingBodies
         (
+            autoPtr<sphBodyDynamics>&& dynamics,
             const fvMesh& mesh,
             const dictionary& coeffs,
             const boolList& wallPatches,
@@ -156,10 +109,10 @@ public:
 
     // Member Functions
 
-        label size() const { return names_.size(); }
+        label size() const { return patches_.size(); }
 
         //- The moving bodies' names
-        const wordList& names() const { return names_; }
+        const wordList& names() const { return dynamics_->names(); }
 
         //- The body of patch patchi, -1 if it is not a body's
         label bodyOfPatch(const label patchi) const
@@ -178,11 +131,11 @@ public:
         //  start, or between (a time outside is an error)
         pose at(const label b, const scalar t) const;
 
-        //- The model's state, for an exact restart
+        //- The dynamics' state, for an exact restart
         void writeState(dictionary& state) const;
         void readState(const dictionary& state);
 
-        //- Write <time>/uniform/rigidBodyMotionState as interFoam does
+        //- Write the state into <time>/uniform as interFoam does
         void write(const objectRegistry& db) const;
 
         //- The last step's force and moment (about the origin) of the

@@ -230,11 +230,15 @@ void Foam::sphWallMotion::read
             cells[m] = mesh.cellZones()[zonei];
         }
     }
-    else if (solver == "rigidBodyMotion")
+    else if (solver == "rigidBodyMotion" || solver == "sixDoFRigidBodyMotion")
     {
         bodies_.reset
         (
-            new sphFloatingBodies(mesh, coeffs, wallPatches, emptyDir_)
+            new sphFloatingBodies
+            (
+                sphBodyDynamics::New(solver, mesh, coeffs),
+                mesh, coeffs, wallPatches, emptyDir_
+            )
         );
     }
     else if (solver.starts_with("displacement"))
@@ -251,7 +255,8 @@ void Foam::sphWallMotion::read
             << " (OpenFOAM's solidBodyMotionFunctions), as the conditions"
             << " of pointDisplacement move the wall patches of a displacement"
             << " solver (displacementLaplacian, ...), or with the bodies of"
-            << " rigidBodyMotion that the water moves; it cannot follow "
+            << " rigidBodyMotion or sixDoFRigidBodyMotion that the water"
+            << " moves; it cannot follow "
             << solver << exit(FatalIOError);
     }
 }

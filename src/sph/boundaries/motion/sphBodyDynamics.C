@@ -1,0 +1,33 @@
+/*---------------------------------------------------------------------------*\
+  sphFoam: weakly compressible SPH on OpenFOAM cases
+  Copyright (C) 2026 the sphFoam developers
+  SPDX-License-Identifier: GPL-3.0-or-later (see the file LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "sphBodyDynamics.H"
+#include "sphRigidBodyDynamics.H"
+#include "sphSixDoFBodyDynamics.H"
+
+Foam::autoPtr<Foam::sphBodyDynamics> Foam::sphBodyDynamics::New
+(
+    const word& solver,
+    const fvMesh& mesh,
+    const dictionary& coeffs
+)
+{
+    if (solver == "rigidBodyMotion")
+    {
+        return autoPtr<sphBodyDynamics>(new sphRigidBodyDynamics(mesh, coeffs));
+    }
+    if (solver == "sixDoFRigidBodyMotion")
+    {
+        return autoPtr<sphBodyDynamics>
+        (
+            new sphSixDoFBodyDynamics(mesh, coeffs)
+        );
+    }
+    return nullptr;
+}
+
+
+// ************************************************************************* //
