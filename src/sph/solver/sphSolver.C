@@ -116,8 +116,8 @@ Foam::sphSolver::sphSolver
     writeOrigin_(runTime.startTime().value()),
     stepsThisRun_(0),
     loopSeconds_(0),
-    inOutSeconds_(0),
-    loopCpuSeconds_(0)
+    loopCpuSeconds_(0),
+    inOutSeconds_(0)
 {
     // The models read their entries before anything is seeded, so that a
     // misspelt entry stops the run at once

@@ -76,7 +76,6 @@ Foam::sphInflow::sphInflow
     inlets_(inlets),
     inletOf_(mesh.boundaryMesh().size(), -1),
     area_(inlets.size(), 0),
-    bottom_(inlets.size(), GREAT),
     top_(inlets.size(), -GREAT),
     up_(-normalised(g)),
     magG_(mag(g)),
@@ -91,7 +90,6 @@ Foam::sphInflow::sphInflow
         const polyPatch& pp = mesh.boundaryMesh()[inlets_[k].patch];
         inletOf_[pp.index()] = k;
         const scalarField heights(pp.localPoints() & up_);
-        bottom_[k] = returnReduce(min(heights), minOp<scalar>());
         top_[k] = returnReduce(max(heights), maxOp<scalar>());
         // Every rank's face areas, sorted: one sum on any ranks
         scalarList areas(fromEveryRank(scalarList(mag(pp.faceAreas()))));

@@ -103,9 +103,8 @@ class sphInflow
     labelList inletOf_;
 
     //- Each inlet's area (summed in one order on any ranks) and its
-    //  lowest and highest height
+    //  highest point's height
     scalarField area_;
-    scalarField bottom_;
     scalarField top_;
 
     //- Up (against gravity), its magnitude, the lattice spacing, the
