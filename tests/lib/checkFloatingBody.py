@@ -29,6 +29,16 @@ plane of a 2D case, z empty) at the start.
         place less START is the rigid body's q within TOL, and the boundary
         particles of the two runs are within TOL of each other. One line.
 
+    checkFloatingBody.py momentum NAME CASE FORCE BODY MASS THICKNESS TOL
+        Momentum is exchanged without loss: from the first written time
+        that BODY has a row of to each later one, the change of the water's momentum (the
+        cloud's mass times U, on the mesh's THICKNESS) and the body's (its
+        MASS times the velocity of its frame's origin, its centre of mass,
+        from sphBodyMotion's file BODY) equals gravity's impulse on both
+        less the impulse of the water's force on the fixed walls
+        (sphWallForce's FORCE, every step, trapezoidal), within TOL times
+        the body's largest momentum (each of x and y). One line.
+
     checkFloatingBody.py swayPitch NAME CASE X0 Y0 Z0 X1 Y1 Z1 OX OY OZ TOL
         A 3D body (the box X0..X1, Y0..Y1, Z0..Z1 at the start) on a
         composite joint (Py, Ry) about its frame's origin O, as OpenFOAM's
@@ -205,6 +215,49 @@ def same_heave(name, rigid, args):
           "%.3g m)" % ("PASS" if ok else "FAIL", name, n, worstQ, worstB))
 
 
+def rows_at(rows, t):
+    k = np.flatnonzero(np.abs(rows[:, 0] - t) < 1e-9)
+    return rows[k[0]] if len(k) == 1 else None
+
+
+def momentum(name, case, args):
+    force = np.loadtxt(os.path.join(case, args[0]), comments="#", ndmin=2)
+    body = np.loadtxt(os.path.join(case, args[1]), comments="#", ndmin=2)
+    mass, thickness, tol = map(float, args[2:5])
+    with open(os.path.join(case, "constant", "g")) as f:
+        text = f.read()
+    g = np.array(text.split("value")[1].split("(")[1].split(")")[0].split(),
+                 float)
+    times = written_times(case)
+    total0 = None
+    worst, scale, n = np.zeros(2), 0.0, 0
+    for t in times:
+        c = ff.cloud(case, t)
+        m = np.array(c["mass"])*thickness
+        water = (m[:, None]*np.array(c["U"])).sum(axis=0)
+        tv = float(t)
+        row = rows_at(body, tv)
+        if row is None:
+            continue
+        pb = mass*row[7:10]
+        scale = max(scale, np.abs(pb[:2]).max())
+        total = water + pb
+        if total0 is None:
+            total0, t0, mTotal = total, tv, m.sum() + mass
+            continue
+        k = (force[:, 0] > t0 - 1e-12) & (force[:, 0] <= tv + 1e-12)
+        impulse = np.trapz(force[k, 1:4], force[k, 0], axis=0)
+        expect = mTotal*g*(tv - t0) - impulse
+        worst = np.maximum(worst, np.abs((total - total0 - expect)[:2]))
+        n += 1
+    err = worst.max()/scale if scale > 0 else np.inf
+    ok = n > 0 and err <= tol
+    print("%s %s (%d times: largest imbalance x %.3g, y %.3g N s, %.2g of "
+          "the body's largest momentum %.3g N s)"
+          % ("PASS" if ok else "FAIL", name, n, worst[0], worst[1], err,
+             scale))
+
+
 def sway_pitch(name, case, args):
     lo, hi = np.array(args[0:3], float), np.array(args[3:6], float)
     origin = np.array(args[6:9], float)
@@ -262,7 +315,7 @@ def main(argv):
     kind, name, case = argv[1:4]
     {"follows": follows, "inside": inside, "rest": rest,
      "swayPitch": sway_pitch, "bodyFile": body_file,
-     "sameHeave": same_heave}[kind](
+     "sameHeave": same_heave, "momentum": momentum}[kind](
         name, case, argv[4:])
 
 

@@ -20,6 +20,11 @@
 #     state restored from the run's state) and 2 and 3 ranks give the same
 #     particles, boundary particles and state, bit for bit (every rank
 #     writes the serial run's uniform/rigidBodyMotionState).
+#   - Momentum: the box free in the plane (Px, Py, Rz), released swaying
+#     at 0.2 m/s (qDot), to 0.5 s: the change of the water's and the body's
+#     momentum is gravity's impulse less that of the water's force on the
+#     tank's walls (sphWallForce, every step) within 1 % of the body's
+#     largest momentum (measured 0.14 %).
 #   - The same box by sixDoFRigidBodyMotion (dynamicMeshDict.sixDoF, to
 #     0.3 s) heaves as rigidBodyMotion moves it (within 0.1 mm, the
 #     boundary particles too); its laws as above (a restart clears
@@ -31,7 +36,7 @@
 #   - Bad input: a body whose patch is not a wall, a body with no patch
 #     that matches.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 31
+plan 33
 
 box="0.4 0.27 0.6 0.37"
 
@@ -88,6 +93,23 @@ runChecker "mass" "$testLib/checkMassExact.py" "mass exact at every write" \
 runChecker "sphBodyMotion" "$testLib/checkFloatingBody.py" bodyFile \
     "sphBodyMotion writes the body's place and velocity of OpenFOAM's state" \
     "$heave" postProcessing/bodySPH/0/bodyMotion.dat y 0.32 1e-9
+
+# --- Momentum without loss: the box free in the plane (joints Px, Py,
+# Rz), released swaying at 0.2 m/s, to 0.5 s; the water's force on the
+# tank's walls every step
+free="$(floatingCase momentum 0.5)" || exit 1
+setEntry "$free" constant/dynamicMeshDict \
+    rigidBodyMotionCoeffs/bodies/floatingObject/joint \
+    "{ type composite; joints ( { type Px; } { type Py; } { type Rz; } ); }"
+setEntry "$free" constant/dynamicMeshDict rigidBodyMotionCoeffs/qDot \
+    "(0.2 0 0)"
+setEntry "$free" system/controlDict functions/wallForceSPH \
+    "{ type sphWallForce; patches (walls); writeControl timeStep; writeInterval 1; }"
+OMP_NUM_THREADS=2 check "the free box runs" runSolver "$free"
+runChecker "momentum" "$testLib/checkFloatingBody.py" momentum \
+    "water and body change their momentum only by gravity and the tank's walls" \
+    "$free" postProcessing/wallForceSPH/0/force.dat \
+    postProcessing/bodySPH/0/bodyMotion.dat 0.1 0.01 0.01
 
 # --- The same box by sixDoFRigidBodyMotion (the tutorial's
 # dynamicMeshDict.sixDoF: its centre on a line along y, its orientation
