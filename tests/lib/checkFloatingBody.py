@@ -62,6 +62,7 @@ plane of a 2D case, z empty) at the start.
 """
 
 import os
+import re
 import sys
 
 import numpy as np
@@ -69,14 +70,22 @@ import numpy as np
 import foamfields as ff
 
 
-def state_qs(case, time):
-    path = os.path.join(case, time, "uniform", "rigidBodyMotionState")
+def state_values(case, time, key, file="rigidBodyMotionState"):
+    """The numbers of entry KEY of a body state file in <time>/uniform (a
+    list's size left out)."""
+    path = os.path.join(case, time, "uniform", file)
     with open(path) as f:
         for line in f:
-            words = line.replace("(", " ").replace(")", " ").split()
-            if words and words[0] == "q":
-                return [float(w) for w in words[2:2 + int(words[1])]]
-    raise ValueError("no q in " + path)
+            words = line.split(None, 1)
+            if len(words) == 2 and words[0] == key:
+                value = re.sub(r"^\s*\d+\s*\(", "(", words[1])
+                return [float(w) for w in
+                        re.sub(r"[();]", " ", value).split()]
+    raise ValueError("no %s in %s" % (key, path))
+
+
+def state_qs(case, time):
+    return state_values(case, time, "q")
 
 
 def state_q(case, time):
@@ -155,16 +164,6 @@ def inside(name, case, args):
           % ("PASS" if ok else "FAIL", name, worst, n))
 
 
-def state_entry(case, time, key):
-    path = os.path.join(case, time, "uniform", "rigidBodyMotionState")
-    with open(path) as f:
-        for line in f:
-            words = line.replace("(", " ").replace(")", " ").split()
-            if words and words[0] == key:
-                return float(words[2])
-    raise ValueError("no %s in %s" % (key, path))
-
-
 def body_file(name, case, args):
     path = os.path.join(case, args[0])
     axis = "xyz".index(args[1])
@@ -179,23 +178,13 @@ def body_file(name, case, args):
         place, turn, v = row[1:4], row[4:7], row[7:10]
         others = [place[j] - rows[0, 1 + j] for j in range(3) if j != axis]
         errs = [abs(place[axis] - start - state_q(case, t)),
-                abs(v[axis] - state_entry(case, t, "qDot")),
+                abs(v[axis] - state_values(case, t, "qDot")[0]),
                 np.abs(others).max(), np.abs(turn).max()]
         worst = max(worst, max(errs))
         n += 1
     ok = n > 1 and worst <= tol
     print("%s %s (%d written times in %s, largest difference %.3g)"
           % ("PASS" if ok else "FAIL", name, n, args[0], worst))
-
-
-def six_dof_centre(case, time, axis):
-    path = os.path.join(case, time, "uniform", "sixDoFRigidBodyMotionState")
-    with open(path) as f:
-        for line in f:
-            words = line.replace("(", " ").replace(")", " ").split()
-            if words and words[0] == "centreOfRotation":
-                return float(words[1 + axis])
-    raise ValueError("no centreOfRotation in " + path)
 
 
 def same_heave(name, rigid, args):
@@ -205,7 +194,8 @@ def same_heave(name, rigid, args):
     for t in written_times(rigid)[1:]:
         if not os.path.isdir(os.path.join(six, t, "uniform")):
             continue
-        q6 = six_dof_centre(six, t, axis) - start
+        q6 = state_values(six, t, "centreOfRotation",
+                          "sixDoFRigidBodyMotionState")[axis] - start
         worstQ = max(worstQ, abs(q6 - state_q(rigid, t)))
         worstB = max(worstB,
                      np.abs(boundary(rigid, t) - boundary(six, t)).max())

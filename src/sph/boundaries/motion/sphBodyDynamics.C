@@ -7,6 +7,32 @@
 #include "sphBodyDynamics.H"
 #include "sphRigidBodyDynamics.H"
 #include "sphSixDoFBodyDynamics.H"
+#include "IOdictionary.H"
+
+Foam::dictionary Foam::sphBodyDynamics::startState
+(
+    const fvMesh& mesh,
+    const word& stateName,
+    const dictionary& coeffs
+)
+{
+    IOobject io
+    (
+        stateName,
+        mesh.time().timeName(),
+        "uniform",
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        return IOdictionary(io);
+    }
+    return coeffs;
+}
+
 
 Foam::autoPtr<Foam::sphBodyDynamics> Foam::sphBodyDynamics::New
 (

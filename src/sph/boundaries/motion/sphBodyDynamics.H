@@ -88,6 +88,19 @@ public:
 
     //- What the log says of body b, after its name
     virtual string describe(const label b) const = 0;
+
+
+protected:
+
+    //- The state a run starts from, as OpenFOAM's mesh motion solvers
+    //  take it: <startTime>/uniform/<stateName> if that is there, else
+    //  the coefficients
+    static dictionary startState
+    (
+        const fvMesh& mesh,
+        const word& stateName,
+        const dictionary& coeffs
+    );
 };
 
 } // End namespace Foam

@@ -6,7 +6,6 @@
 
 #include "sphRigidBodyDynamics.H"
 #include "rigidBodyMotion.H"
-#include "IOdictionary.H"
 #include "OneConstant.H"
 
 Foam::sphRigidBodyDynamics::sphRigidBodyDynamics
@@ -19,24 +18,7 @@ Foam::sphRigidBodyDynamics::sphRigidBodyDynamics
     coeffs_(coeffs),
     nIter_(coeffs.getOrDefault<label>("nIter", 1))
 {
-    IOobject stateIO
-    (
-        stateName(),
-        time_.timeName(),
-        "uniform",
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (stateIO.typeHeaderOk<IOdictionary>(true))
-    {
-        makeModel(IOdictionary(stateIO));
-    }
-    else
-    {
-        makeModel(coeffs_);
-    }
+    makeModel(startState(mesh, stateName(), coeffs_));
 
     if (coeffs_.found("ramp"))
     {

@@ -6,7 +6,6 @@
 
 #include "sphSixDoFBodyDynamics.H"
 #include "sixDoFRigidBodyMotion.H"
-#include "IOdictionary.H"
 
 Foam::sphSixDoFBodyDynamics::sphSixDoFBodyDynamics
 (
@@ -19,25 +18,11 @@ Foam::sphSixDoFBodyDynamics::sphSixDoFBodyDynamics
     deltaT0_(-1)
 {
     coeffs_.set("report", false);
-    IOobject stateIO
-    (
-        stateName(),
-        time_.timeName(),
-        "uniform",
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
     motion_.reset
     (
         new sixDoFRigidBodyMotion
         (
-            coeffs_,
-            stateIO.typeHeaderOk<IOdictionary>(true)
-          ? IOdictionary(stateIO)
-          : coeffs_,
-            time_
+            coeffs_, startState(mesh, stateName(), coeffs_), time_
         )
     );
     patches_.append(coeffs_.get<wordRes>("patches"));
