@@ -10,6 +10,7 @@
 #include "uniformDimensionedFields.H"
 #include "cpuTime.H"
 #include "fromEveryRank.H"
+#include "sphFloatingBodies.H"
 
 Foam::label Foam::sphSolver::nParticles(const sphParticles& particles)
 {
@@ -556,6 +557,10 @@ void Foam::sphSolver::log(const clockTime& clock) const
     if (inflow_)
     {
         inflow_->report(Info);
+    }
+    if (wallMotion_ && wallMotion_->floats())
+    {
+        wallMotion_->bodies()->status(Info, system_->wallTime);
     }
     Info<< "ExecutionTime = " << runTime_.elapsedCpuTime() << " s"
         << "  ClockTime = " << runTime_.elapsedClockTime() << " s"

@@ -284,4 +284,16 @@ void Foam::sphFloatingBodies::report(Ostream& os) const
 }
 
 
+void Foam::sphFloatingBodies::status(Ostream& os, const scalar t) const
+{
+    forAll(patches_, b)
+    {
+        const pose P = at(b, t);
+        os  << "Floating body " << names()[b] << ": origin " << P.origin
+            << ", velocity " << P.v << ", angular velocity " << P.omega
+            << ", water's force " << force_[b] << nl;
+    }
+}
+
+
 // ************************************************************************* //

@@ -145,6 +145,10 @@ public:
 
         //- Say what moves
         void report(Ostream& os) const;
+
+        //- Each body's place, velocities and the water's force on it at
+        //  t, for the log
+        void status(Ostream& os, const scalar t) const;
 };
 
 } // End namespace Foam
