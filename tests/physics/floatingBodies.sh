@@ -33,10 +33,13 @@
 #     runs unchanged but for constant/sphProperties (dx = 5 cm, 0.2 s):
 #     its boundary particles move rigidly, turned and shifted by the
 #     joints' q of OpenFOAM's state (to 1e-12), the mass exact.
+#   - The symplectic scheme (the body's half-step pose the slerp of its
+#     poses at the step's ends): the particles follow OpenFOAM's q, and
+#     the laws above.
 #   - Bad input: a body whose patch is not a wall, a body with no patch
 #     that matches.
 . "$SPHFOAM_PROJECT_DIR/tests/lib/testFunctions"
-plan 33
+plan 41
 
 box="0.4 0.27 0.6 0.37"
 
@@ -179,6 +182,23 @@ sameFiles "floating box: 3 ranks: every rank writes the serial run's body state"
     "$one/0.1/uniform" "$ranks3/processor0/0.1/uniform" 1 rigidBodyMotionState
 sameFiles "floating box: 3 ranks: the last rank too" \
     "$one/0.1/uniform" "$ranks3/processor2/0.1/uniform" 1 rigidBodyMotionState
+
+# --- The symplectic scheme: its half step places the body between its
+# poses at the step's ends (their slerp)
+symplecticCase()
+{
+    local c
+    c="$(floatingCase "symplectic_$1" "$2")" || return 1
+    setEntry "$c" constant/sphProperties timeScheme symplectic
+    echo "$c"
+}
+symOne="$(symplecticCase threads1 0.1)" || exit 1
+OMP_NUM_THREADS=1 check "symplectic: 1-thread run" runSolver "$symOne"
+runChecker "symplectic: the body follows OpenFOAM's model" \
+    "$testLib/checkFloatingBody.py" follows \
+    "symplectic: the body's boundary particles move by the joint's q" \
+    "$symOne" y $box 1e-12
+sameBitsEverywhere "symplectic: " "$symOne" symplecticCase 0.1 0.05
 
 # --- Bad input
 # badBody NAME ENTRY VALUE PATTERN...: the case with ENTRY of the body's
