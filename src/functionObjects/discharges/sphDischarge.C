@@ -6,6 +6,7 @@
 
 #include "sphDischarge.H"
 #include "sphSampling.H"
+#include "sphMeshDepth.H"
 #include "fromEveryRank.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -99,7 +100,7 @@ bool Foam::functionObjects::sphDischarge::measure(scalarField& Q)
     }
     const sphParticles& F = s->fluid;
     const scalar delta = thickness_ > 0 ? thickness_ : s->kernel->support();
-    const scalar d = sphSampling::depth(mesh_);
+    const scalar d = sphMeshDepth(mesh_);
     scalarField q(F.size());
     scalarField qs(F.size());
     forAll(patches_, k)

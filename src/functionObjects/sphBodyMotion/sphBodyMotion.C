@@ -78,7 +78,8 @@ bool Foam::functionObjects::sphBodyMotion::write()
     {
         FatalErrorInFunction
             << type() << " " << name() << ": the case has no floating body"
-            << " (motionSolver rigidBodyMotion in constant/dynamicMeshDict)"
+            << " (motionSolver rigidBodyMotion or sixDoFRigidBodyMotion in"
+            << " constant/dynamicMeshDict)"
             << exit(FatalError);
     }
     label b = body_.empty() && bodies->size() == 1 ? 0 : -1;

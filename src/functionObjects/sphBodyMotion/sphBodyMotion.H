@@ -8,7 +8,8 @@ Class
 
 Description
     The motion of a floating body of an sphFoam run (motionSolver
-    rigidBodyMotion in constant/dynamicMeshDict), written at each of its
+    rigidBodyMotion or sixDoFRigidBodyMotion in constant/dynamicMeshDict),
+    written at each of its
     write times into postProcessing/<name>/<startTime>/bodyMotion.dat:
 
         Time  x y z  rx ry rz  vx vy vz  wx wy wz  Fx Fy Fz  Mx My Mz

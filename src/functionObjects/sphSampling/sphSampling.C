@@ -159,15 +159,3 @@ void Foam::sphSampling::share(List<sample>& values)
         values[i] = unpack(packed, i);
     }
 }
-
-
-Foam::scalar Foam::sphSampling::depth(const fvMesh& mesh)
-{
-    const boundBox& bb = mesh.bounds();
-    const Vector<label>& solD = mesh.solutionD();
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (solD[d] == -1) return bb.max()[d] - bb.min()[d];
-    }
-    return 1;
-}

@@ -116,11 +116,6 @@ namespace sphSampling
         Pstream::scatter(total);
         return total;
     }
-
-    //- Thickness of a 2D mesh along its empty direction (1 in 3D): what
-    //  per-unit-depth SPH sums are multiplied by to compare with OpenFOAM's
-    //  integrals over the mesh
-    scalar depth(const fvMesh& mesh);
 }
 }
 

@@ -9,6 +9,7 @@
 #include "sphWallForce.H"
 #include "sphSystem.H"
 #include "sphSampling.H"
+#include "sphMeshDepth.H"
 #include "functionObjectTools.H"
 #include "sphWallPatches.H"
 #include "addToRunTimeSelectionTable.H"
@@ -111,7 +112,7 @@ bool Foam::functionObjects::sphWallForce::write()
         }
         M[i] = (s->boundary.r[i] - CofR_) ^ F[i];
     }
-    const scalar depth = sphSampling::depth(mesh_);
+    const scalar depth = sphMeshDepth(mesh_);
     const vector total =
         depth*sphSampling::sumByCell(s->boundaryCells, s->boundary, F);
     const vector moment =

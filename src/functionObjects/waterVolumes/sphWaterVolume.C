@@ -6,6 +6,7 @@
 
 #include "sphWaterVolume.H"
 #include "sphSampling.H"
+#include "sphMeshDepth.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -39,7 +40,7 @@ bool Foam::functionObjects::sphWaterVolume::measure(balance& b)
     }
     const sphParticles& F = s->fluid;
     const sphParticleCount& count = sphSampling::count(mesh_);
-    const scalar d = sphSampling::depth(mesh_);
+    const scalar d = sphMeshDepth(mesh_);
     // The water in the domain: an inlet's buffer particles are not yet
     scalarField V(F.m/F.rho);
     scalarField m(F.m);

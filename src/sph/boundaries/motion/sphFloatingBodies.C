@@ -9,6 +9,7 @@
 #include "sphBoundary.H"
 #include "fullPrecision.H"
 #include "IOdictionary.H"
+#include "sphMeshDepth.H"
 
 Foam::sphFloatingBodies::sphFloatingBodies
 (
@@ -21,16 +22,10 @@ Foam::sphFloatingBodies::sphFloatingBodies
 :
     dynamics_(std::move(dynamics)),
     emptyDir_(emptyDir),
-    depth_(1),
+    depth_(sphMeshDepth(mesh)),
     tBefore_(mesh.time().value()),
     tAfter_(mesh.time().value())
 {
-    if (emptyDir_ >= 0)
-    {
-        const boundBox& bb = mesh.bounds();
-        depth_ = bb.max()[emptyDir_] - bb.min()[emptyDir_];
-    }
-
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
     patchNames_ = patches.names();
     bodyOfPatch_.setSize(patches.size(), -1);
@@ -96,10 +91,16 @@ void Foam::sphFloatingBodies::setReference(const sphParticles& boundary)
             ids[b].append(boundary.id[i]);
         }
     }
+    slotOf_.setSize(boundary.size() ? max(boundary.id) + 1 : 0);
+    slotOf_ = -1;
     forAll(ids, b)
     {
         particleIds_[b] = ids[b];
         Foam::sort(particleIds_[b]);
+        forAll(particleIds_[b], k)
+        {
+            slotOf_[particleIds_[b][k]] = k;
+        }
     }
 }
 
@@ -114,49 +115,41 @@ void Foam::sphFloatingBodies::advance
     const sphParticles& B = s.boundary;
     const label nB = size();
 
-    // The slot of each particle of a body: its place in the body's ids
-    List<Map<label>> slotOf(nB);
-    forAll(particleIds_, b)
-    {
-        slotOf[b].resize(2*particleIds_[b].size());
-        forAll(particleIds_[b], k)
-        {
-            slotOf[b].insert(particleIds_[b][k], k);
-        }
-    }
-
     // The water's force on each of this rank's body particles (one rank
     // owns each), by slot; the others' slots zero, so the sum over ranks
-    // is every particle's own force and position, bit for bit
+    // is every particle's own force, bit for bit (a sum over the body's
+    // particles only: sphSampling's sumByCell gathers every grid cell,
+    // too much for every step). Their places are every rank's
     DynamicList<label> mine;
-    forAll(B.id, i)
-    {
-        if (bodyOfPatch(B.patch[i]) >= 0 && !(B.halo.size() && B.halo[i]))
-        {
-            mine.append(i);
-        }
-    }
-    vectorField f;
-    s.models.boundary->forces(s, mine, f);
     List<vectorField> fSlot(nB), rSlot(nB);
     forAll(fSlot, b)
     {
         fSlot[b].setSize(particleIds_[b].size(), Zero);
         rSlot[b].setSize(particleIds_[b].size(), Zero);
     }
+    forAll(B.id, i)
+    {
+        const label b = bodyOfPatch(B.patch[i]);
+        if (b >= 0)
+        {
+            rSlot[b][slotOf_[B.id[i]]] = B.r[i];
+            if (!(B.halo.size() && B.halo[i]))
+            {
+                mine.append(i);
+            }
+        }
+    }
+    vectorField f;
+    s.models.boundary->forces(s, mine, f);
     forAll(mine, k)
     {
         const label i = mine[k];
-        const label b = bodyOfPatch(B.patch[i]);
-        const label slot = slotOf[b][B.id[i]];
-        fSlot[b][slot] = f[k];
-        rSlot[b][slot] = B.r[i];
+        fSlot[bodyOfPatch(B.patch[i])][slotOf_[B.id[i]]] = f[k];
     }
 
     forAll(fSlot, b)
     {
         reduce(fSlot[b], sumOp<vectorField>());
-        reduce(rSlot[b], sumOp<vectorField>());
         vector F(Zero), M(Zero);
         forAll(fSlot[b], k)
         {

@@ -76,8 +76,10 @@ private:
         wordList patchNames_;
 
         //- Of each body, the ids of its boundary particles in order (every
-        //  rank holds all of them: moving walls are shared)
+        //  rank holds all of them: moving walls are shared), and each
+        //  boundary particle's place among its body's (by id; -1: none)
         List<labelList> particleIds_;
+        labelList slotOf_;
 
         //- The poses at the start and end of the last step solved
         scalar tBefore_;

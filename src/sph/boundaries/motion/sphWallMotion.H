@@ -45,9 +45,12 @@ Description
     (half steps, the velocity's differences), so that the run's Time is
     never touched.
 
+    With rigidBodyMotion or sixDoFRigidBodyMotion the water moves the
+    bodies' wall patches (sphFloatingBodies), by OpenFOAM's own dynamics.
+
     Anything else that moves the mesh (another dynamicFvMesh, a motion
-    solver that deforms it or that solves a body's dynamics) stops the run
-    with an error naming it: never silently a fixed wall.
+    solver that deforms it) stops the run with an error naming it: never
+    silently a fixed wall.
 
 SourceFiles
     sphWallMotion.C (rigid motions, placing the walls)
@@ -102,8 +105,8 @@ class sphWallMotion
         //  later times only (see transformation)
         scalar firstTime_;
 
-        //- Bodies the water moves (rigidBodyMotion): motions nMotions()
-        //  on, one per body
+        //- Bodies the water moves (rigidBodyMotion,
+        //  sixDoFRigidBodyMotion): motions nMotions() on, one per body
         autoPtr<sphFloatingBodies> bodies_;
 
     // Walls moved by a displacement (0/pointDisplacement)
