@@ -68,6 +68,7 @@ import sys
 import numpy as np
 
 import foamfields as ff
+from checkMovingWalls import kabsch
 
 
 def state_values(case, time, key, file="rigidBodyMotionState"):
@@ -90,16 +91,6 @@ def state_qs(case, time):
 
 def state_q(case, time):
     return state_qs(case, time)[0]
-
-
-def kabsch(a, b):
-    """Rotation R and shift c with b = R a + c (least squares)."""
-    ca, cb = a.mean(axis=0), b.mean(axis=0)
-    h = (a - ca).T @ (b - cb)
-    u, _, vt = np.linalg.svd(h)
-    d = np.sign(np.linalg.det(vt.T @ u.T))
-    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
-    return r, cb - r @ ca
 
 
 def boundary(case, time):
@@ -129,6 +120,16 @@ def in_box(r, box, shift, margin=0.0):
             & (y > y0 + margin) & (y < y1 - margin))
 
 
+def report_moved(name, times, body, worst, where, tol, unit):
+    """The line of a check that the body's particles moved as they should
+    at every written time but the first."""
+    ok = len(times) > 1 and body.sum() > 0 and worst <= tol
+    print("%s %s (%d times, %d of the body's boundary particles, largest "
+          "difference %.3g%s at t = %s)"
+          % ("PASS" if ok else "FAIL", name, len(times) - 1, body.sum(),
+             worst, unit, where))
+
+
 def follows(name, case, args):
     axis, box = box_args(args)
     tol = float(args[5])
@@ -142,11 +143,7 @@ def follows(name, case, args):
         err = np.abs(boundary(case, t) - b0 - np.outer(body, move)).max()
         if err > worst:
             worst, where = err, t
-    ok = len(times) > 1 and body.sum() > 0 and worst <= tol
-    print("%s %s (%d times, %d of the body's boundary particles, largest "
-          "difference %.3g m at t = %s)"
-          % ("PASS" if ok else "FAIL", name, len(times) - 1, body.sum(),
-             worst, where))
+    report_moved(name, times, body, worst, where, tol, " m")
 
 
 def inside(name, case, args):
@@ -267,11 +264,7 @@ def sway_pitch(name, case, args):
             np.abs(b[~body] - b0[~body]).max()]
         if max(errs) > worst:
             worst, where = max(errs), t
-    ok = len(times) > 1 and body.sum() > 0 and worst <= tol
-    print("%s %s (%d times, %d of the body's boundary particles, largest "
-          "difference %.3g at t = %s)"
-          % ("PASS" if ok else "FAIL", name, len(times) - 1, body.sum(),
-             worst, where))
+    report_moved(name, times, body, worst, where, tol, "")
 
 
 def rest(name, case, args):
